@@ -1,0 +1,37 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.28)   # >= 3.28: CMP0155, every C++20 source is scanned for modules
+project(rime VERSION 0.1.0 DESCRIPTION "SPH droplet impact and freezing" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)          # one -std on every BMI and importer
+option(RIME_BUILD_TESTS "Build the Catch2 tests" ON)
+option(RIME_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(RIME_BUILD_APPS "Build the rime command-line app" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(range-v3 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# Language flags (-fopenmp, -std) must match on every BMI and importer, so they ride on the lowest target.
+add_library(rime_abi INTERFACE)
+target_link_libraries(rime_abi INTERFACE OpenMP::OpenMP_CXX)
+target_compile_features(rime_abi INTERFACE cxx_std_20)
+
+add_library(rime_warnings INTERFACE)
+target_compile_options(rime_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_subdirectory(modules)
+if(RIME_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(RIME_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RIME_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,22 @@
+# SPDX-License-Identifier: MIT
+add_library(rime STATIC)
+add_library(rime::rime ALIAS rime)
+target_sources(rime
+  PUBLIC FILE_SET CXX_MODULES BASE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} FILES
+    math/math.cppm
+    kernel/kernel.cppm
+    geometry/geometry.cppm
+    particles/materials.cppm
+    particles/particles.cppm
+    neighbours/neighbours.cppm
+    fluid/state.cppm fluid/terms.cppm fluid/surface.cppm fluid/fluid.cppm
+    thermal/conduction.cppm thermal/phase.cppm thermal/reference.cppm thermal/thermal.cppm
+    integrate/options.cppm integrate/solver.cppm integrate/integrate.cppm
+    scene/scene.cppm
+    observe/observe.cppm
+    stepper/generator.cppm stepper/stepper.cppm
+    rime.cppm
+  PRIVATE
+    stepper/simulate.cpp
+)
+target_link_libraries(rime PUBLIC rime_abi Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:rime_warnings>)

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+// rime.fluid:state: what a sweep reads (Context, Pair) and the per-particle auxiliary fields.
+module;
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+export module rime.fluid:state;
+export import rime.particles;
+export import rime.neighbours;
+
+export namespace rime {
+
+// Model constants shared by the fluid terms (SI).
+template <int D> struct FluidConstants {
+  double h;       // smoothing length, m
+  double dx;      // initial particle spacing, m
+  double c0;      // artificial sound speed, m/s (eq. 7)
+  double rho0;    // reference density, kg/m^3
+  double mu;      // dynamic viscosity of the liquid, Pa s
+  double sigma;   // surface tension, N/m
+  Vec<D> g;       // gravity, m/s^2
+};
+
+// Fields computed by the sweeps of one force evaluation.
+template <int D> struct AuxFields {
+  std::vector<Mat<D>> L;        // kernel correction matrix (eq. 11)
+  std::vector<double> c;        // colour (1 liquid and ice, 0/1 on the wall by the wetting rule)
+  std::vector<double> cbar;     // smoothed colour (eq. 19)
+  std::vector<Vec<D>> n;        // colour gradient (eq. 20)
+  std::vector<Vec<D>> nhat;     // unit normal, zero where |n| <= 0.01/h (eq. 21)
+  std::vector<double> lambda;   // thermal conductivity, W/(m K)
+  void resize(std::size_t N) {
+    L.resize(N, Mat<D>::Identity()); c.resize(N, 1.0); cbar.resize(N, 0.0);
+    n.resize(N, Vec<D>::Zero()); nhat.resize(N, Vec<D>::Zero()); lambda.resize(N, 0.0);
+  }
+};
+
+// What every pair term sees: the particles, the auxiliary fields and the model constants.
+template <int D> struct Context {
+  const Particles<D>& P;
+  const AuxFields<D>& aux;
+  const FluidConstants<D>& k;
+  double W0;  // W(0), the self-contribution to kernel sums
+};
+
+// One neighbour pair (i gathers from j), with the cached kernel values.
+template <int D> struct Pair {
+  std::size_t i, j;
+  Vec<D> xij;      // x_i - x_j
+  double r, W;
+  Vec<D> gradW;    // grad_i W_ij
+  Vec<D> gradWc;   // L_i grad_i W_ij (eq. 10); equal to gradW without correction
+};
+
+// Per-particle rates of the integrated variables.
+template <int D> struct Rates {
+  std::vector<double> drho, de;
+  std::vector<Vec<D>> dv;
+  void resize(std::size_t N) { drho.assign(N, 0.0); de.assign(N, 0.0); dv.assign(N, Vec<D>::Zero()); }
+};
+
+// Runs f(i) for every particle, in parallel; f writes only to index i (gather), so results do not
+// depend on the thread count.
+template <class F> void for_each_particle(std::size_t n, F&& f) {
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) f(i);
+}
+
+// Calls term(pair) for every neighbour j of i, in the pair list's fixed order.
+template <int D, class F>
+void for_each_pair(const PairList<D>& pl, const AuxFields<D>& aux, const Particles<D>& P, std::size_t i, F&& f) {
+  const std::uint32_t b = pl.start[i], e = b + pl.count[i];
+  for (std::uint32_t k = b; k < e; ++k) {
+    const std::size_t j = pl.j[k];
+    f(Pair<D>{i, j, P.x[i] - P.x[j], pl.r[k], pl.W[k], pl.gradW[k], aux.L[i] * pl.gradW[k]});
+  }
+}
+
+}  // namespace rime

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: MIT
+// rime.fluid:surface: CSF surface tension (eq. 19-23) and wall wettability from the contact angle (eq. 18, 24).
+module;
+#include <cmath>
+export module rime.fluid:surface;
+import :state;
+import :terms;
+
+export namespace rime {
+
+// eq. 24: M = 0.0026 theta + 0.0461, theta in degrees.
+inline double wetting_threshold(double theta_deg) { return 0.0026 * theta_deg + 0.0461; }
+
+// eq. 18, read as: a wall particle is wetted (colour 1) where the liquid's smoothed colour on it,
+// sum_f V_f W_wf, reaches M, and dry (colour 0) below; a larger contact angle wets fewer wall particles.
+template <int D> struct WallWetting {
+  double M;
+  double colour(double liquid_cover) const { return liquid_cover >= M ? 1.0 : 0.0; }
+};
+
+// eq. 19: smoothed colour cbar_i = sum_j V_j c_j W_ij, the self term V_i c_i W(0) included.
+template <int D> struct SmoothedColour {
+  double operator()(const Context<D>& c, const Pair<D>& q) const { return c.P.V(q.j) * c.aux.c[q.j] * q.W; }
+  double self(const Context<D>& c, std::size_t i) const { return c.P.V(i) * c.aux.c[i] * c.W0; }
+};
+
+// eq. 20: n_i = sum_j V_j (cbar_j - cbar_i) grad^C_i W_ij; points into the liquid.
+// eq. 21: nhat_i = n_i/|n_i| where |n_i| > 0.01/h, else 0.
+template <int D> struct ColourGradient {
+  Vec<D> operator()(const Context<D>& c, const Pair<D>& q) const {
+    return q.gradWc * (c.P.V(q.j) * (c.aux.cbar[q.j] - c.aux.cbar[q.i]));
+  }
+  static Vec<D> unit(const Vec<D>& n, double h) {
+    const double a = n.norm();
+    return a > 0.01 / h ? Vec<D>(n / a) : Vec<D>::Zero();
+  }
+};
+
+// eq. 22-23: kappa_i = sum_j V_j (nhat_j - nhat_i) . grad^C_i W_ij over liquid neighbours, and
+// f_i = -(sigma/rho_i) kappa_i n_i. With grad_i W (x_ij = x_i - x_j) the paper's leading minus of
+// eq. 22 goes (the paper's signs follow grad_j W): the 2-D Laplace test decides the sign, a circular
+// drop must end with its inside pressure above the outside by sigma/R.
+template <int D> struct SurfaceTension {
+  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+    if (c.P.kind[q.j] == Kind::wall) return;
+    s.kappa += c.P.V(q.j) * (c.aux.nhat[q.j] - c.aux.nhat[q.i]).dot(q.gradWc);
+  }
+  Vec<D> force(const Context<D>& c, std::size_t i, double kappa) const {
+    return c.aux.n[i] * (-c.k.sigma / c.P.rho[i] * kappa);
+  }
+};
+
+// Adami et al. 2012 wall pressure: p_w = (sum_f p_f W_wf + g . sum_f rho_f (x_w - x_f) W_wf) / sum_f W_wf,
+// so the wall (and ice) particles of eq. 13 carry the liquid's pressure plus the hydrostatic step.
+template <int D> struct WallPressure {
+  struct Sum { double pW = 0.0, W = 0.0; };
+  void operator()(const Context<D>& c, const Pair<D>& q, Sum& s) const {
+    if (c.P.kind[q.j] != Kind::fluid) return;
+    s.pW += (c.P.p[q.j] + c.P.rho[q.j] * c.k.g.dot(q.xij)) * q.W;
+    s.W += q.W;
+  }
+  static double pressure(const Sum& s) { return s.W > 0.0 ? s.pW / s.W : 0.0; }
+};
+
+// eq. 34: v_i <- v_i - beta sum_j m_j v_ij W_ij / ((rho_i + rho_j)/2), liquid pairs only.
+template <int D> struct VelocityCorrection {
+  double beta = 0.05;
+  Vec<D> operator()(const Context<D>& c, const Pair<D>& q) const {
+    const auto& P = c.P;
+    if (P.kind[q.j] != Kind::fluid) return Vec<D>::Zero();
+    return (P.v[q.i] - P.v[q.j]) * (-beta * P.m[q.j] * q.W / (0.5 * (P.rho[q.i] + P.rho[q.j])));
+  }
+};
+
+}  // namespace rime

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: MIT
+// rime.fluid:terms: the pair terms of the continuity and momentum equations.
+// Each term adds the contribution of neighbour j to particle i's RateSum; kinds are data, not options.
+module;
+#include <algorithm>
+#include <cmath>
+export module rime.fluid:terms;
+import :state;
+
+export namespace rime {
+
+template <int D> struct RateSum {
+  double drho = 0.0, de = 0.0, kappa = 0.0;
+  Vec<D> dv = Vec<D>::Zero();
+};
+
+// eq. 7: p = c^2 (rho - rho_0)
+inline double equation_of_state(double rho, double rho0, double c0) { return c0 * c0 * (rho - rho0); }
+
+// eq. 12: d rho_i/dt = rho_i sum_j V_j (v_i - v_j) . grad^C_i W_ij (walls and ice have v_j = 0)
+template <int D> struct Continuity {
+  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+    const auto& P = c.P;
+    s.drho += P.rho[q.i] * P.V(q.j) * (P.v[q.i] - P.v[q.j]).dot(q.gradWc);
+  }
+};
+
+// eq. 15-17 (delta-SPH, Molteni & Colagrossi): D_i = delta h c sum_j V_j psi_ij . grad^C_i W_ij,
+// psi_ij = 2 (rho_i - rho_j) x_ij / |x_ij|^2, between liquid particles. With gravity the hydrostatic
+// density difference rho_0 g.x_ij / c^2 is taken out of (rho_i - rho_j) (Fourtakas et al. 2019), so a
+// column at rest is not diffused towards uniform density.
+template <int D> struct DensityDiffusion {
+  double delta = 0.1;
+  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+    if (c.P.kind[q.j] != Kind::fluid) return;
+    const double hydro = c.k.rho0 * c.k.g.dot(q.xij) / (c.k.c0 * c.k.c0);
+    const double psi = 2.0 * ((c.P.rho[q.i] - c.P.rho[q.j]) - hydro) / (q.r * q.r);
+    s.drho += delta * c.k.h * c.k.c0 * c.P.V(q.j) * psi * q.xij.dot(q.gradWc);
+  }
+};
+
+// eq. 13, pressure: -sum_j m_j (p_i + p_j)/(rho_i rho_j) grad_i W_ij. The plain (antisymmetric)
+// gradient is used so linear momentum is conserved exactly (see the closed-box test).
+template <int D> struct PressureGradient {
+  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+    const auto& P = c.P;
+    s.dv -= q.gradW * (P.m[q.j] * (P.p[q.i] + P.p[q.j]) / (P.rho[q.i] * P.rho[q.j]));
+  }
+};
+
+// eq. 8-9 (Monaghan): Pi_ij = -alpha c_ij phi_ij / rho_ij where v_ij . x_ij < 0,
+// phi_ij = h v_ij . x_ij / (|x_ij|^2 + (0.1 h)^2), c_ij = c0, rho_ij = (rho_i + rho_j)/2; beta_Pi = 0.
+template <int D> struct ArtificialViscosity {
+  double alpha;
+  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+    const auto& P = c.P;
+    const double vx = (P.v[q.i] - P.v[q.j]).dot(q.xij);
+    if (vx >= 0.0) return;
+    const double h = c.k.h;
+    const double phi = h * vx / (q.r * q.r + 0.01 * h * h);
+    const double Pi = -alpha * c.k.c0 * phi / (0.5 * (P.rho[q.i] + P.rho[q.j]));
+    s.dv -= q.gradW * (P.m[q.j] * Pi);
+  }
+};
+
+// eq. 13, laminar viscosity (Morris 1997): sum_j m_j (mu_i + mu_j)/(rho_i rho_j)
+// x_ij . grad_i W_ij / (|x_ij|^2 + 0.01 h^2) v_ij; the wall is no-slip (v_j = 0, mu_j = mu).
+template <int D> struct LaminarViscosity {
+  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+    const auto& P = c.P;
+    const double F = q.xij.dot(q.gradW) / (q.r * q.r + 0.01 * c.k.h * c.k.h);
+    s.dv += (P.v[q.i] - P.v[q.j]) * (P.m[q.j] * 2.0 * c.k.mu / (P.rho[q.i] * P.rho[q.j]) * F);
+  }
+};
+
+// eq. 27: f(eta) = 2/3 (0 < eta <= 2/3), 2 eta - 1.5 eta^2 (2/3 < eta <= 1), 0.5 (2 - eta)^2 (1 < eta < 2)
+inline double repulsion_shape(double eta) {
+  if (eta <= 0.0 || eta >= 2.0) return 0.0;
+  if (eta <= 2.0 / 3.0) return 2.0 / 3.0;
+  if (eta <= 1.0) return 2.0 * eta - 1.5 * eta * eta;
+  return 0.5 * (2.0 - eta) * (2.0 - eta);
+}
+
+// eq. 25-28 (Zhang & Liu 2018): a liquid particle is pushed off wall and ice particles by
+// 0.01 c^2 chi f(eta) x_ij / |x_ij|^2, chi = 1 - |x_ij|/dd for |x_ij| < dd, eta = |x_ij|/(0.83 h).
+template <int D> struct WallRepulsion {
+  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+    if (!is_solid(c.P.kind[q.j]) || q.r >= c.k.dx) return;
+    const double chi = 1.0 - q.r / c.k.dx;
+    const double f = repulsion_shape(q.r / (0.83 * c.k.h));
+    s.dv += q.xij * (0.01 * c.k.c0 * c.k.c0 * chi * f / (q.r * q.r));
+  }
+};
+
+}  // namespace rime

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+// rime.integrate:options: the model options a scheme is built from, and the time-step bounds.
+module;
+#include <algorithm>
+#include <cmath>
+#include <limits>
+export module rime.integrate:options;
+export import rime.thermal;
+
+export namespace rime {
+
+enum class KernelType { gaussian, wendland_c2 };
+enum class InterfaceConductance { harmonic, arithmetic };
+
+// Coefficients of the stable time step (eq. 37 completed as in the paper notes):
+// dt = min(cfl h/(c + |v|max), force sqrt(h/|f|max), viscous rho h^2/mu,
+//          surface sqrt(rho h^3/(2 pi sigma)), heat rho c_p h^2/lambda)
+struct TimeStepCoefficients {
+  double cfl = 0.25, force = 0.25, viscous = 0.125, surface = 0.25, heat = 0.1;
+};
+
+struct ModelOptions {
+  KernelType kernel = KernelType::gaussian;
+  double h_over_dx = 1.3;
+  bool kernel_correction = true;
+  double alpha_pi = 0.1;             // artificial viscosity, eq. 9 (paper: 0 < alpha < 1)
+  double delta = 0.1;                // delta-SPH, eq. 16
+  double beta_xsph = 0.05;           // velocity correction, eq. 34
+  double min_correction_eigenvalue = 0.2;
+  InterfaceConductance interface = InterfaceConductance::harmonic;
+  IceConductivityCorrection ice{};
+  bool heat = true;                  // energy equation on
+  bool work_terms = true;            // pressure work and viscous heating of eq. 6
+  TimeStepCoefficients dt_coefficients{};
+  double dt_fixed = 0.0;             // > 0: use this step instead of the stable bound
+};
+
+struct TimeStepBounds {
+  double acoustic = std::numeric_limits<double>::infinity(), force = acoustic, viscous = acoustic,
+         surface = acoustic, heat = acoustic;
+  double min() const { return std::min({acoustic, force, viscous, surface, heat}); }
+};
+
+}  // namespace rime

@@ -1,0 +1,301 @@
+// SPDX-License-Identifier: MIT
+// rime.integrate:solver: one step is an ordered list of neighbour sweeps, advanced by the
+// predictor-corrector of eq. 35-36 (completed as the midpoint rule: q^{n+1} = 2 qbar^{n+1/2} - q^n).
+module;
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <utility>
+#include <variant>
+#include <vector>
+export module rime.integrate:solver;
+import :options;
+import rime.fluid;
+import rime.thermal;
+import rime.kernel;
+
+export namespace rime {
+
+template <int D> struct SolverSetup {
+  Particles<D> particles;
+  std::vector<Material> materials;   // indexed by Particles::material; entry 0 is the liquid
+  FluidConstants<D> constants;
+  ModelOptions options{};
+  double contact_angle_deg = 90.0;   // wall wettability, eq. 24
+  double impact_speed = 0.0;         // v_0 of eq. 33, m/s
+  double wall_conductivity = 237.0;  // lambda_s of eq. 32, W/(m K)
+};
+
+template <int D> class Solver {
+public:
+  explicit Solver(SolverSetup<D> setup);
+  Solver(const Solver&) = delete;             // holds a reference into its own setup
+  Solver& operator=(const Solver&) = delete;
+
+  void step();             // flow and heat, predictor-corrector
+  void step_heat_only();   // particles held in place, heat conduction and freezing only
+
+  double time() const { return t_; }
+  long steps() const { return n_; }
+  double dt() const { return dt_; }
+  const Particles<D>& particles() const { return P_; }
+  Particles<D>& particles() { return P_; }
+  const AuxFields<D>& aux() const { return aux_; }
+  const Rates<D>& rates() const { return rates_; }
+  const TimeStepBounds& bounds() const { return bounds_; }
+  const SolverSetup<D>& setup() const { return S_; }
+  const NeighbourSearch<D>& neighbours() const { return search_; }
+  const PairList<D>& pairs() const { return pairs_; }
+  double lambda_ice() const { return lambda_ice_; }
+  // Heat that has flowed into temperature-held particles (isothermal walls), J (per metre in 2-D).
+  double heat_to_held() const { return heat_to_held_; }
+
+  // Recomputes pressure, temperature and the kernel sums for the current state (for observers and tests).
+  void evaluate(bool flow);
+
+private:
+  Context<D> context() const { return {P_, aux_, S_.constants, W0_}; }
+  void solid_sweep();
+  void colour_sweep();
+  void normal_sweep();
+  template <class Interface> void rates_sweep(bool flow);
+  void velocity_correction();
+  void thermo_update() { if (S_.options.heat) update_thermodynamic_state(P_, S_.materials, aux_.lambda, lambda_ice_); }
+  TimeStepBounds stable_bounds(bool flow) const;
+  template <class F> void advance(double dt, bool flow, F&& from);
+
+  SolverSetup<D> S_;
+  Particles<D>& P_ = S_.particles;
+  AnyKernel<D> kernel_;
+  double W0_;
+  double lambda_ice_;
+  NeighbourSearch<D> search_;
+  PairList<D> pairs_;
+  AuxFields<D> aux_;
+  Rates<D> rates_;
+  TimeStepBounds bounds_;
+  std::vector<Vec<D>> x0_, v0_;
+  std::vector<double> rho0_, e0_;
+  double heat_rate_to_held_ = 0.0, heat_to_held_ = 0.0;
+  double t_ = 0.0, dt_ = 0.0;
+  long n_ = 0;
+};
+
+namespace detail {
+template <int D> AnyKernel<D> make_kernel(KernelType type, double h) {
+  if (type == KernelType::wendland_c2) return WendlandC2<D>{h};
+  return Gaussian<D>{h};
+}
+}  // namespace detail
+
+template <int D>
+Solver<D>::Solver(SolverSetup<D> setup)
+    : S_(std::move(setup)),
+      kernel_(detail::make_kernel<D>(S_.options.kernel, S_.constants.h)),
+      W0_(std::visit([](const auto& k) { return k.W(0.0); }, kernel_)),
+      lambda_ice_(S_.options.ice.lambda_ice(S_.wall_conductivity, S_.materials.at(0).lambda_s, S_.impact_speed)),
+      search_(std::visit([](const auto& k) { return k.support(); }, kernel_), 0.1 * S_.constants.h) {
+  const std::size_t N = P_.size();
+  aux_.resize(N);
+  rates_.resize(N);
+  for (std::size_t i = 0; i < N; ++i) {
+    const Material& mat = S_.materials.at(P_.material[i]);
+    aux_.lambda[i] = mat.conductivity(P_.phi[i]);
+    if (!P_.T_held[i]) P_.T[i] = mat.curve.temperature(P_.e[i]);
+  }
+  thermo_update();
+  evaluate(true);
+}
+
+template <int D> void Solver<D>::evaluate(bool flow) {
+  const auto& k = S_.constants;
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    if (P_.kind[i] == Kind::fluid) P_.p[i] = equation_of_state(P_.rho[i], k.rho0, k.c0);
+  });
+  search_.update(P_.x);
+  std::visit([&](const auto& kern) { search_.refresh(P_.x, kern, pairs_); }, kernel_);
+  if (flow) {
+    solid_sweep();
+    colour_sweep();
+    if (k.sigma > 0.0) normal_sweep();
+  }
+  if (S_.options.interface == InterfaceConductance::harmonic) rates_sweep<HarmonicInterface>(flow);
+  else rates_sweep<ArithmeticInterface>(flow);
+}
+
+// Sweep 1, wall and ice particles: Adami pressure and (with surface tension) the wetting colour.
+template <int D> void Solver<D>::solid_sweep() {
+  const auto c = context();
+  const WallWetting<D> wet{wetting_threshold(S_.contact_angle_deg)};
+  std::vector<double> p(P_.size()), colour(P_.size());
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    if (!is_solid(P_.kind[i])) return;
+    typename WallPressure<D>::Sum s;
+    double cover = 0.0;
+    for_each_pair(pairs_, aux_, P_, i, [&](const Pair<D>& q) {
+      WallPressure<D>{}(c, q, s);
+      if (P_.kind[q.j] != Kind::wall) cover += P_.V(q.j) * q.W;
+    });
+    p[i] = WallPressure<D>::pressure(s);
+    colour[i] = P_.kind[i] == Kind::ice ? 1.0 : wet.colour(cover);
+  });
+  const auto& k = S_.constants;
+  for (std::size_t i = 0; i < P_.size(); ++i)
+    if (is_solid(P_.kind[i])) {
+      P_.p[i] = p[i];
+      P_.rho[i] = k.rho0 + p[i] / (k.c0 * k.c0);
+      aux_.c[i] = colour[i];
+    }
+}
+
+// Sweep 2: kernel correction matrices (eq. 11) of liquid particles and the smoothed colour (eq. 19).
+template <int D> void Solver<D>::colour_sweep() {
+  const auto c = context();
+  const KernelCorrection<D> correction{S_.options.min_correction_eigenvalue};
+  const bool correct = S_.options.kernel_correction, colour = S_.constants.sigma > 0.0;
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    Mat<D> B = Mat<D>::Zero();
+    double cbar = colour ? SmoothedColour<D>{}.self(c, i) : 0.0;
+    for_each_pair(pairs_, aux_, P_, i, [&](const Pair<D>& q) {
+      B -= q.gradW * q.xij.transpose() * P_.V(q.j);
+      if (colour) cbar += SmoothedColour<D>{}(c, q);
+    });
+    bool fell_back = true;
+    aux_.L[i] = correct && P_.kind[i] == Kind::fluid ? correction.inverse(B, fell_back) : Mat<D>::Identity();
+    aux_.cbar[i] = cbar;
+  });
+}
+
+// Sweep 3, liquid particles: colour gradient and unit normal (eq. 20-21).
+template <int D> void Solver<D>::normal_sweep() {
+  const auto c = context();
+  const double h = S_.constants.h;
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    Vec<D> n = Vec<D>::Zero();
+    if (P_.kind[i] == Kind::fluid)
+      for_each_pair(pairs_, aux_, P_, i, [&](const Pair<D>& q) { n += ColourGradient<D>{}(c, q); });
+    aux_.n[i] = n;
+    aux_.nhat[i] = ColourGradient<D>::unit(n, h);
+  });
+}
+
+// Sweep 4: the rates of density, velocity and enthalpy (eq. 12-17, 22-28, 6/14).
+template <int D> template <class Interface> void Solver<D>::rates_sweep(bool flow) {
+  const auto c = context();
+  const auto& o = S_.options;
+  const auto flow_terms = std::make_tuple(Continuity<D>{}, DensityDiffusion<D>{o.delta}, PressureGradient<D>{},
+                                          ArtificialViscosity<D>{o.alpha_pi}, LaminarViscosity<D>{},
+                                          WallRepulsion<D>{}, SurfaceTension<D>{});
+  const HeatConduction<D, Interface> conduction{};
+  const WorkTerms<D> work{};
+  const bool heat = o.heat, work_on = o.heat && o.work_terms;
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    RateSum<D> s;
+    const bool liquid = P_.kind[i] == Kind::fluid;
+    const bool conducts = heat;  // held particles too: their rate books the heat they take in
+    if (flow && liquid) {
+      for_each_pair(pairs_, aux_, P_, i, [&](const Pair<D>& q) {
+        std::apply([&](const auto&... term) { (term(c, q, s), ...); }, flow_terms);
+        if (conducts) conduction(c, q, s);
+        if (work_on) work(c, q, s);
+      });
+      s.dv += S_.constants.g + SurfaceTension<D>{}.force(c, i, s.kappa);
+    } else if (conducts) {
+      for_each_pair(pairs_, aux_, P_, i, [&](const Pair<D>& q) { conduction(c, q, s); });
+    }
+    rates_.drho[i] = s.drho;
+    rates_.dv[i] = s.dv;
+    rates_.de[i] = conducts ? s.de : 0.0;
+  });
+  double held = 0.0;
+  for (std::size_t i = 0; i < P_.size(); ++i)
+    if (P_.T_held[i]) held += P_.m_th[i] * rates_.de[i];
+  heat_rate_to_held_ = held;
+  bounds_ = stable_bounds(flow);
+}
+
+template <int D> TimeStepBounds Solver<D>::stable_bounds(bool flow) const {
+  const auto& k = S_.constants;
+  const auto& C = S_.options.dt_coefficients;
+  const double h = k.h;
+  double vmax = 0.0, fmax = 0.0, diffusivity = 0.0;
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (flow && P_.kind[i] == Kind::fluid) {
+      vmax = std::max(vmax, P_.v[i].norm());
+      fmax = std::max(fmax, rates_.dv[i].norm());
+    }
+    if (S_.options.heat && !P_.T_held[i]) {
+      const auto& curve = S_.materials[P_.material[i]].curve;
+      const double rho_th = P_.m_th[i] / P_.V(i);
+      diffusivity = std::max(diffusivity, aux_.lambda[i] / (rho_th * std::min(curve.c_s, curve.c_l)));
+    }
+  }
+  TimeStepBounds b;
+  if (flow) {
+    b.acoustic = C.cfl * h / (k.c0 + vmax);
+    if (fmax > 0.0) b.force = C.force * std::sqrt(h / fmax);
+    if (k.mu > 0.0) b.viscous = C.viscous * k.rho0 * h * h / k.mu;
+    if (k.sigma > 0.0) b.surface = C.surface * std::sqrt(k.rho0 * h * h * h / (2.0 * pi * k.sigma));
+  }
+  if (diffusivity > 0.0) b.heat = C.heat * h * h / diffusivity;
+  return b;
+}
+
+// q = q0 + dt * rate for the integrated fields; `from` says whether positions start from x0 (corrector).
+template <int D> template <class F> void Solver<D>::advance(double dt, bool flow, F&& from) {
+  const bool heat = S_.options.heat;
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    if (flow && P_.kind[i] == Kind::fluid) {
+      P_.x[i] = x0_[i] + from(i) * dt;
+      P_.v[i] = v0_[i] + rates_.dv[i] * dt;
+      P_.rho[i] = rho0_[i] + dt * rates_.drho[i];
+    }
+    if (heat && !P_.T_held[i]) P_.e[i] = e0_[i] + dt * rates_.de[i];
+  });
+}
+
+template <int D> void Solver<D>::step() {
+  dt_ = S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.min();
+  x0_ = P_.x; v0_ = P_.v; rho0_ = P_.rho; e0_ = P_.e;
+  advance(0.5 * dt_, true, [&](std::size_t i) -> const Vec<D>& { return v0_[i]; });  // eq. 35
+  thermo_update();
+  evaluate(true);
+  advance(dt_, true, [&](std::size_t i) -> Vec<D> { return P_.v[i]; });  // eq. 36, doubled: x0 + dt v^{n+1/2}
+  heat_to_held_ += dt_ * heat_rate_to_held_;
+  velocity_correction();
+  thermo_update();
+  freeze_solidified(P_);
+  t_ += dt_;
+  ++n_;
+  evaluate(true);
+}
+
+template <int D> void Solver<D>::step_heat_only() {
+  dt_ = S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.heat;
+  e0_ = P_.e;
+  advance(0.5 * dt_, false, [](std::size_t) { return Vec<D>::Zero(); });
+  thermo_update();
+  evaluate(false);
+  advance(dt_, false, [](std::size_t) { return Vec<D>::Zero(); });
+  heat_to_held_ += dt_ * heat_rate_to_held_;
+  thermo_update();
+  freeze_solidified(P_);
+  t_ += dt_;
+  ++n_;
+  evaluate(false);
+}
+
+// eq. 34, with the pair cache of the corrector stage.
+template <int D> void Solver<D>::velocity_correction() {
+  if (S_.options.beta_xsph <= 0.0) return;
+  const auto c = context();
+  const VelocityCorrection<D> term{S_.options.beta_xsph};
+  std::vector<Vec<D>> dv(P_.size(), Vec<D>::Zero());
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    if (P_.kind[i] != Kind::fluid) return;
+    for_each_pair(pairs_, aux_, P_, i, [&](const Pair<D>& q) { dv[i] += term(c, q); });
+  });
+  for (std::size_t i = 0; i < P_.size(); ++i) P_.v[i] += dv[i];
+}
+
+}  // namespace rime

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+// rime.kernel: smoothing kernels and the kernel gradient correction.
+module;
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <variant>
+export module rime.kernel;
+export import rime.math;
+
+export namespace rime {
+
+template <class K, int D>
+concept SmoothingKernel = requires(const K k, double r, Vec<D> xij) {
+  { k.support() } -> std::convertible_to<double>;
+  { k.W(r) } -> std::convertible_to<double>;
+  { k.gradW(xij, r) } -> std::convertible_to<Vec<D>>;
+};
+
+// eq. 3: W(R, h) = alpha_d exp(-R^2), R = r/h, alpha_d = 1/(pi h^2) in 2-D and 1/(pi^1.5 h^3) in 3-D.
+// Truncated at r = 3h; alpha_d is renormalised by the mass inside 3h, 1 - e^-9 in 2-D and
+// erf(3) - 6 e^-9/sqrt(pi) in 3-D, so the truncated kernel integrates to 1 exactly.
+template <int D> struct Gaussian {
+  double h;
+  double alpha_d;
+  static constexpr double cutoff = 3.0;
+  explicit Gaussian(double h_) : h(h_), alpha_d(alpha()) {}
+  static double inside_fraction() {
+    if constexpr (D == 2) return 1.0 - std::exp(-9.0);
+    else return std::erf(3.0) - 6.0 * std::exp(-9.0) / std::sqrt(pi);
+  }
+  double alpha() const {
+    const double a = D == 2 ? 1.0 / (pi * h * h) : 1.0 / (std::pow(pi, 1.5) * h * h * h);
+    return a / inside_fraction();
+  }
+  double support() const { return cutoff * h; }
+  double W(double r) const { return r < cutoff * h ? alpha_d * std::exp(-(r * r) / (h * h)) : 0.0; }
+  // grad_i W_ij = dW/dr x_ij / r = -2 x_ij W / h^2 (x_ij = x_i - x_j)
+  Vec<D> gradW(const Vec<D>& xij, double r) const { return xij * (-2.0 * W(r) / (h * h)); }
+};
+
+// Wendland C2: W = alpha (1 - q/2)^4 (2q + 1), q = r/h < 2; alpha = 7/(4 pi h^2) in 2-D, 21/(16 pi h^3) in 3-D.
+template <int D> struct WendlandC2 {
+  double h;
+  double alpha_d;
+  explicit WendlandC2(double h_) : h(h_), alpha_d(alpha()) {}
+  double alpha() const { return D == 2 ? 7.0 / (4.0 * pi * h * h) : 21.0 / (16.0 * pi * h * h * h); }
+  double support() const { return 2.0 * h; }
+  double W(double r) const {
+    const double q = r / h;
+    if (q >= 2.0) return 0.0;
+    const double s = 1.0 - 0.5 * q;
+    return alpha_d * s * s * s * s * (2.0 * q + 1.0);
+  }
+  // dW/dq = -5 q (1 - q/2)^3 alpha, so grad_i W = -5 alpha (1 - q/2)^3 x_ij / h^2
+  Vec<D> gradW(const Vec<D>& xij, double r) const {
+    const double q = r / h;
+    if (q >= 2.0) return Vec<D>::Zero();
+    const double s = 1.0 - 0.5 * q;
+    return xij * (-5.0 * alpha_d * s * s * s / (h * h));
+  }
+};
+
+template <int D> using AnyKernel = std::variant<Gaussian<D>, WendlandC2<D>>;
+
+static_assert(SmoothingKernel<Gaussian<2>, 2> && SmoothingKernel<Gaussian<3>, 3>);
+static_assert(SmoothingKernel<WendlandC2<2>, 2> && SmoothingKernel<WendlandC2<3>, 3>);
+
+// eq. 10-11: grad^C W_ij = L_i grad W_ij, L_i = B_i^-1, B_i = sum_j V_j grad_i W_ij (x) (x_j - x_i).
+// B_i is symmetric and close to the identity in a full support. Fallback rule: where its smallest
+// eigenvalue is below `min_eigenvalue` (a free surface or few neighbours make B near-singular),
+// L_i = I, i.e. the plain gradient is used.
+template <int D> struct KernelCorrection {
+  double min_eigenvalue = 0.2;
+  // Returns the correction matrix and whether the fallback was used.
+  Mat<D> inverse(const Mat<D>& B, bool& fell_back) const {
+    const Mat<D> S = 0.5 * (B + B.transpose());
+    Eigen::SelfAdjointEigenSolver<Mat<D>> eig;
+    eig.computeDirect(S, Eigen::EigenvaluesOnly);
+    fell_back = !(eig.eigenvalues().minCoeff() > min_eigenvalue);
+    return fell_back ? Mat<D>::Identity() : Mat<D>(B.inverse());
+  }
+};
+
+}  // namespace rime

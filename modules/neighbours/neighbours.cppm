@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: MIT
+// rime.neighbours: cell-linked list, Verlet-style candidate lists with a skin, and the per-pair cache
+// (r, W, grad W) refreshed once per force evaluation.
+module;
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+export module rime.neighbours;
+export import rime.math;
+import rime.kernel;
+
+export namespace rime {
+
+// Per-pair cache in CSR layout: the pairs of particle i sit at [start[i], start[i] + count[i]).
+// Pair lists are full (j sees i and i sees j) so every sweep is a gather: deterministic, no atomics.
+template <int D> struct PairList {
+  std::vector<std::uint32_t> start, count, j;
+  std::vector<double> r, W;
+  std::vector<Vec<D>> gradW;  // grad_i W_ij, uncorrected
+  std::size_t pairs() const {
+    std::size_t n = 0;
+    for (auto c : count) n += c;
+    return n;
+  }
+};
+
+template <int D> class NeighbourSearch {
+public:
+  // radius: kernel support; skin: extra distance so the candidate lists outlive small displacements.
+  NeighbourSearch(double radius, double skin) : radius_(radius), skin_(skin) {
+    require(radius > 0.0, "neighbour radius", radius, "> 0 m");
+    require(skin >= 0.0, "neighbour skin", skin, ">= 0 m");
+  }
+
+  double radius() const { return radius_; }
+  std::size_t builds() const { return builds_; }
+
+  // Rebuilds the candidate lists when a particle has moved more than skin/2 since the last build.
+  void update(const std::vector<Vec<D>>& x) {
+    if (x.size() != x0_.size() || moved_too_far(x)) build(x);
+  }
+
+  void build(const std::vector<Vec<D>>& x);
+
+  // Writes r, W and grad W for every candidate pair within the kernel support.
+  template <class K> void refresh(const std::vector<Vec<D>>& x, const K& kernel, PairList<D>& out) const {
+    const std::size_t n = x.size();
+    out.start = start_;
+    out.count.assign(n, 0);
+    out.j.resize(cand_.size());
+    out.r.resize(cand_.size());
+    out.W.resize(cand_.size());
+    out.gradW.resize(cand_.size());
+    const double support = kernel.support();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t k = start_[i];
+      for (std::uint32_t c = start_[i]; c < start_[i + 1]; ++c) {
+        const std::uint32_t jj = cand_[c];
+        const Vec<D> xij = x[i] - x[jj];
+        const double rij = xij.norm();
+        if (rij >= support) continue;
+        out.j[k] = jj; out.r[k] = rij; out.W[k] = kernel.W(rij); out.gradW[k] = kernel.gradW(xij, rij);
+        ++k;
+      }
+      out.count[i] = k - start_[i];
+    }
+  }
+
+  // Candidate neighbours of i (within radius + skin at the last build).
+  template <class F> void for_each_candidate(std::size_t i, F&& f) const {
+    for (std::uint32_t c = start_[i]; c < start_[i + 1]; ++c) f(cand_[c]);
+  }
+
+private:
+  bool moved_too_far(const std::vector<Vec<D>>& x) const {
+    double worst = 0.0;
+#pragma omp parallel for reduction(max : worst) schedule(static)
+    for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, (x[i] - x0_[i]).squaredNorm());
+    return !(std::sqrt(worst) <= 0.5 * skin_);  // also true for NaN positions
+  }
+
+  double radius_, skin_;
+  std::vector<Vec<D>> x0_;
+  std::vector<std::uint32_t> start_, cand_;
+  std::size_t builds_ = 0;
+};
+
+template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
+  const std::size_t n = x.size();
+  const double cell = radius_ + skin_;
+  const double reach2 = cell * cell;
+  Vec<D> lo = Vec<D>::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  for (const auto& xi : x) {
+    if (!xi.allFinite()) throw InstabilityError("neighbour search: a particle position is not finite");
+    lo = lo.cwiseMin(xi); hi = hi.cwiseMax(xi);
+  }
+  std::array<long, D> dims;
+  for (int a = 0; a < D; ++a) dims[a] = n ? static_cast<long>((hi[a] - lo[a]) / cell) + 1 : 1;
+  auto coord = [&](const Vec<D>& xi, int a) { return static_cast<long>((xi[a] - lo[a]) / cell); };
+  auto linear = [&](const std::array<long, D>& c) {
+    long id = 0;
+    for (int a = D - 1; a >= 0; --a) id = id * dims[a] + c[a];
+    return id;
+  };
+  double cells_f = 1.0;
+  for (int a = 0; a < D; ++a) cells_f *= static_cast<double>(dims[a]);
+  if (cells_f > 64.0 * static_cast<double>(n) + 4096.0)
+    throw InstabilityError("neighbour search: particles are spread over " + std::to_string(cells_f) +
+                           " cells for " + std::to_string(n) + " particles (a particle has left the domain)");
+  const long cells = static_cast<long>(cells_f);
+  // counting sort of particles by cell: O(N + cells)
+  std::vector<std::uint32_t> cell_start(static_cast<std::size_t>(cells) + 1, 0), order(n), cell_of(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<long, D> c;
+    for (int a = 0; a < D; ++a) c[a] = coord(x[i], a);
+    cell_of[i] = static_cast<std::uint32_t>(linear(c));
+    ++cell_start[cell_of[i] + 1];
+  }
+  for (long c = 0; c < cells; ++c) cell_start[c + 1] += cell_start[c];
+  {
+    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  }
+  auto visit = [&](std::size_t i, auto&& f) {
+    std::array<long, D> c0;
+    for (int a = 0; a < D; ++a) c0[a] = coord(x[i], a);
+    std::array<long, D> d; d.fill(-1);
+    while (true) {
+      std::array<long, D> c;
+      bool inside = true;
+      for (int a = 0; a < D; ++a) { c[a] = c0[a] + d[a]; inside = inside && c[a] >= 0 && c[a] < dims[a]; }
+      if (inside) {
+        const long id = linear(c);
+        for (std::uint32_t k = cell_start[id]; k < cell_start[id + 1]; ++k) {
+          const std::uint32_t jj = order[k];
+          if (jj != i && (x[i] - x[jj]).squaredNorm() < reach2) f(jj);
+        }
+      }
+      int a = 0;
+      while (a < D && ++d[a] == 2) d[a++] = -1;
+      if (a == D) break;
+    }
+  };
+  start_.assign(n + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t count = 0;
+    visit(i, [&](std::uint32_t) { ++count; });
+    start_[i + 1] = count;
+  }
+  for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
+  cand_.resize(start_[n]);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t k = start_[i];
+    visit(i, [&](std::uint32_t jj) { cand_[k++] = jj; });
+  }
+  x0_ = x;
+  ++builds_;
+}
+
+}  // namespace rime

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+// rime.observe: what users watch — spreading, height, frozen fraction, bottom-layer temperature, energies.
+module;
+#include <algorithm>
+#include <cmath>
+#include <limits>
+export module rime.observe;
+export import rime.particles;
+export import rime.scene;
+
+export namespace rime {
+
+struct Observables {
+  double spreading = 0.0;         // wetted half-width of the contact line / R_d
+  double extent = 0.0;            // largest lateral half-extent of the droplet / R_d
+  double height = 0.0;            // droplet top above the wall, m
+  double frozen_fraction = 0.0;   // frozen mass / droplet mass
+  double icing_time = std::numeric_limits<double>::quiet_NaN();  // s, once the droplet froze
+  double bottom_temperature = std::numeric_limits<double>::quiet_NaN();  // mean T of the contact layer, C
+  double kinetic_energy = 0.0;    // J (J/m in 2-D)
+  double internal_energy = 0.0;   // sum m_th e over particles whose temperature evolves, J
+  double heat_to_wall = 0.0;      // heat taken in by temperature-held particles, J
+};
+
+inline bool in_droplet(Kind k) { return k != Kind::wall; }
+
+// A droplet particle is in the contact layer when its centre is within one spacing of the wall top
+// (the first lattice layer sits at dx/2). Widths count the particle's own half spacing.
+template <int D> Observables observe(const Particles<D>& P, const Reference<D>& ref, double dx) {
+  Observables o;
+  const double R = ref.droplet_radius > 0.0 ? ref.droplet_radius : 1.0;
+  double top = -std::numeric_limits<double>::max(), mass = 0.0, frozen = 0.0, Tsum = 0.0;
+  double wetted = 0.0, extent = 0.0;
+  std::size_t layer = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!P.T_held[i]) o.internal_energy += P.m_th[i] * P.e[i];
+    if (!in_droplet(P.kind[i])) continue;
+    const double lateral = lateral_distance<D>(P.x[i], ref.axis) + 0.5 * dx;
+    const double z = P.x[i][D - 1] - ref.wall_top;
+    extent = std::max(extent, lateral);
+    top = std::max(top, z + 0.5 * dx);
+    if (z < dx) { wetted = std::max(wetted, lateral); Tsum += P.T[i]; ++layer; }
+    mass += P.m[i];
+    frozen += P.m[i] * (1.0 - P.phi[i]);
+    if (P.kind[i] == Kind::fluid) o.kinetic_energy += 0.5 * P.m[i] * P.v[i].squaredNorm();
+  }
+  o.spreading = wetted / R;
+  o.extent = extent / R;
+  o.height = top;
+  o.frozen_fraction = mass > 0.0 ? frozen / mass : 0.0;
+  if (layer) o.bottom_temperature = Tsum / static_cast<double>(layer);
+  return o;
+}
+
+}  // namespace rime

@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: MIT
+// rime.scene: a Case is a plain value (bodies, materials, model options, resolution); make_setup
+// samples it on the lattice and checks every parameter.
+module;
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <variant>
+#include <vector>
+export module rime.scene;
+export import rime.geometry;
+export import rime.integrate;
+import rime.fluid;
+import rime.kernel;
+
+export namespace rime {
+
+enum class Thermal : std::uint8_t {
+  free,            // enthalpy evolves
+  held,            // temperature held at its initial value (isothermal wall)
+  far_layer_held,  // evolves, except the bottom layer of the body (conducting wall)
+};
+
+template <int D> struct Body {
+  std::variant<Ball<D>, Box<D>> shape;
+  Kind kind = Kind::fluid;
+  std::uint8_t material = 0;          // index into Case::materials
+  Vec<D> velocity = Vec<D>::Zero();   // m/s
+  double temperature = 20.0;          // C
+  Thermal thermal = Thermal::free;
+};
+
+// Where the observers look: the droplet's symmetry axis, radius and the wall's top face.
+template <int D> struct Reference {
+  Vec<D> axis = Vec<D>::Zero();
+  double droplet_radius = 0.0;  // m
+  double wall_top = 0.0;        // m
+  double impact_speed = 0.0;    // m/s
+};
+
+template <int D> struct Case {
+  std::string name = "case";
+  double dx = 0.0;                           // lattice spacing, m
+  std::vector<Material> materials{water()};  // entry 0 is the liquid
+  std::vector<Body<D>> bodies;
+  double sigma = 0.072;                      // N/m
+  double contact_angle_deg = 90.0;
+  double gravity = standard_gravity;         // m/s^2, along -up
+  double sound_speed = 0.0;                  // m/s; 0: the default rule (default_sound_speed)
+  ModelOptions model{};
+  Reference<D> reference{};
+};
+
+// Default sound speed: 10 x the largest of the body speeds, the capillary speed sqrt(sigma/(rho L))
+// and the free-fall speed sqrt(2 g H), so density varies by about (U/c)^2 = 1 % (eq. 7).
+template <int D> double default_sound_speed(const Case<D>& c) {
+  const double rho = c.materials.at(0).rho;
+  double u = 0.0, lo = std::numeric_limits<double>::max(), hi = -lo, size = lo;
+  for (const auto& b : c.bodies) {
+    if (b.kind != Kind::fluid) continue;
+    u = std::max(u, b.velocity.norm());
+    std::visit([&](const auto& s) {
+      using S = std::decay_t<decltype(s)>;
+      if constexpr (std::is_same_v<S, Ball<D>>) {
+        lo = std::min(lo, s.centre[D - 1] - s.radius); hi = std::max(hi, s.centre[D - 1] + s.radius);
+        size = std::min(size, s.radius);
+      } else {
+        lo = std::min(lo, s.lo[D - 1]); hi = std::max(hi, s.hi[D - 1]);
+        size = std::min(size, 0.5 * (s.hi - s.lo).minCoeff());
+      }
+    }, b.shape);
+  }
+  if (c.sigma > 0.0 && size < lo) u = std::max(u, std::sqrt(c.sigma / (rho * size)));
+  if (c.gravity > 0.0 && hi > lo) u = std::max(u, std::sqrt(2.0 * c.gravity * (hi - lo)));
+  if (!(u > 0.0)) throw InputError("sound speed: the case has no motion, surface tension or gravity to set it; give sound_speed");
+  return 10.0 * u;
+}
+
+template <int D> void validate(const Case<D>& c) {
+  require(c.dx > 0.0 && std::isfinite(c.dx), "dx", c.dx, "> 0 m");
+  require(c.sigma >= 0.0 && std::isfinite(c.sigma), "sigma", c.sigma, ">= 0 N/m");
+  require(c.contact_angle_deg > 0.0 && c.contact_angle_deg < 180.0, "contact_angle", c.contact_angle_deg, "(0, 180) degrees");
+  require(c.gravity >= 0.0 && std::isfinite(c.gravity), "gravity", c.gravity, ">= 0 m/s^2");
+  require(c.sound_speed >= 0.0 && std::isfinite(c.sound_speed), "sound_speed", c.sound_speed, ">= 0 m/s (0: default rule)");
+  require(c.model.h_over_dx >= 1.0 && c.model.h_over_dx <= 2.0, "h_over_dx", c.model.h_over_dx, "[1, 2]");
+  require(c.model.alpha_pi >= 0.0 && c.model.alpha_pi <= 1.0, "alpha_pi", c.model.alpha_pi, "[0, 1]");
+  require(c.model.delta >= 0.0 && c.model.delta <= 1.0, "delta", c.model.delta, "[0, 1]");
+  require(c.model.beta_xsph >= 0.0 && c.model.beta_xsph <= 0.5, "beta_xsph", c.model.beta_xsph, "[0, 0.5]");
+  require(c.model.dt_fixed >= 0.0, "dt_fixed", c.model.dt_fixed, ">= 0 s");
+  if (c.materials.empty() || c.materials.size() > 255) throw InputError("materials: need 1 to 255 materials");
+  if (c.bodies.empty()) throw InputError("bodies: the case has no bodies");
+  for (const auto& b : c.bodies) {
+    if (b.material >= c.materials.size())
+      throw InputError("body material index " + std::to_string(b.material) + " has no material");
+    require(std::isfinite(b.temperature) && b.temperature > -273.15, "body temperature", b.temperature, "> -273.15 C");
+  }
+}
+
+template <int D> SolverSetup<D> make_setup(const Case<D>& c) {
+  validate(c);
+  const Material& liquid = c.materials[0];
+  SolverSetup<D> s;
+  s.materials = c.materials;
+  s.options = c.model;
+  s.contact_angle_deg = c.contact_angle_deg;
+  s.impact_speed = c.reference.impact_speed;
+  const double h = c.model.h_over_dx * c.dx;
+  s.constants = {h, c.dx, c.sound_speed > 0.0 ? c.sound_speed : default_sound_speed(c), liquid.rho, liquid.mu,
+                 c.sigma, -c.gravity * up<D>()};
+  const double V0 = std::pow(c.dx, D);
+  for (const auto& b : c.bodies) {
+    const Material& mat = c.materials[b.material];
+    const auto points = std::visit([&](const auto& shape) { return sample(shape, c.dx); }, b.shape);
+    if (points.empty()) throw InputError("a body of case '" + c.name + "' holds no particle at dx = " + std::to_string(c.dx));
+    // a droplet's particles share rho * (its exact area or volume), so its mass is exact
+    const double V = b.kind == Kind::fluid && std::holds_alternative<Ball<D>>(b.shape)
+                         ? measure(std::get<Ball<D>>(b.shape)) / static_cast<double>(points.size()) : V0;
+    double bottom = std::numeric_limits<double>::max();
+    for (const auto& x : points) bottom = std::min(bottom, x[D - 1]);
+    const double e = mat.curve.enthalpy(b.temperature);
+    for (const auto& x : points) {
+      const bool held = b.thermal == Thermal::held || (b.thermal == Thermal::far_layer_held && x[D - 1] < bottom + 0.5 * c.dx);
+      const double m = liquid.rho * V;
+      s.particles.add(b.kind, x, b.kind == Kind::fluid ? b.velocity : Vec<D>::Zero(), m,
+                      b.kind == Kind::fluid ? m : mat.rho * V, liquid.rho, e, b.material, held);
+      s.particles.T.back() = b.temperature;
+    }
+    if (b.kind == Kind::wall) s.wall_conductivity = mat.lambda_s;
+  }
+  return s;
+}
+
+}  // namespace rime

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: MIT
+// The stepper's coroutine, instantiated for D = 2 and 3 here so importers need no coroutine machinery.
+module;
+#include <algorithm>
+#include <cmath>
+#include <coroutine>
+#include <limits>
+#include <span>
+#include <string>
+module rime.stepper;
+
+namespace rime {
+
+namespace {
+const char* kind_name(Kind k) { return k == Kind::fluid ? "fluid" : k == Kind::wall ? "wall" : "ice"; }
+std::string where(long step, double t, std::size_t i, Kind k) {
+  return " at step " + std::to_string(step) + ", t = " + std::to_string(t) + " s, particle " + std::to_string(i) +
+         " (" + kind_name(k) + ")";
+}
+}  // namespace
+
+template <int D>
+void check_health(const Solver<D>& s, double dt_first, double dt_collapse, const Vec<D>& lo, const Vec<D>& hi) {
+  const auto& P = s.particles();
+  const double rho0 = s.setup().constants.rho0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    auto fail = [&](const std::string& what) { throw InstabilityError(what + where(s.steps(), s.time(), i, P.kind[i])); };
+    if (!P.x[i].allFinite()) fail("non-finite position x");
+    if (!P.v[i].allFinite()) fail("non-finite velocity v");
+    if (!std::isfinite(P.rho[i])) fail("non-finite density rho");
+    if (!std::isfinite(P.e[i])) fail("non-finite enthalpy e");
+    if (P.kind[i] != Kind::fluid) continue;
+    if (P.rho[i] < 0.8 * rho0 || P.rho[i] > 1.2 * rho0)
+      fail("density rho = " + std::to_string(P.rho[i]) + " kg/m^3 outside [0.8, 1.2] rho_0 (sound speed too low or dt too large?)");
+    if ((P.x[i].array() < lo.array()).any() || (P.x[i].array() > hi.array()).any()) fail("particle left the domain");
+  }
+  if (s.dt() < dt_collapse * dt_first)
+    throw InstabilityError("time step collapsed to " + std::to_string(s.dt()) + " s (first step " +
+                           std::to_string(dt_first) + " s) at step " + std::to_string(s.steps()));
+}
+
+template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o) {
+  require(o.t_end > 0.0 && std::isfinite(o.t_end), "t_end", o.t_end, "> 0 s");
+  require(o.every >= 0.0, "every", o.every, ">= 0 s");
+  Solver<D> solver(make_setup(c));
+  const auto& P = solver.particles();
+  // the domain: the initial bounding box grown by its own size on every side
+  Vec<D> lo = P.x[0], hi = P.x[0];
+  for (const auto& x : P.x) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+  const Vec<D> grow = (hi - lo).cwiseMax(Vec<D>::Constant(c.dx));
+  lo -= grow; hi += grow;
+
+  Snapshot<D> snap;
+  Stage stage = Stage::flow;
+  double ke_peak = 0.0, icing_time = std::numeric_limits<double>::quiet_NaN(), dt_first = 0.0;
+  const bool heat_stage = o.heat_stage && c.model.heat;
+  auto fill = [&] {
+    snap.t = solver.time(); snap.dt = solver.dt(); snap.step = solver.steps(); snap.stage = stage;
+    snap.x = P.x; snap.v = P.v; snap.rho = P.rho; snap.p = P.p; snap.T = P.T; snap.phi = P.phi; snap.kind = P.kind;
+    snap.obs = observe(P, c.reference, c.dx);
+    snap.obs.heat_to_wall = solver.heat_to_held();
+    snap.obs.icing_time = icing_time;
+    snap.solver = &solver;
+    return snap.obs;
+  };
+  Observables obs = fill();
+  ke_peak = obs.kinetic_energy;
+  co_yield snap;
+  double next_output = o.every;
+  while (solver.time() < o.t_end && solver.steps() < o.max_steps) {
+    if (stage == Stage::flow && heat_stage && solver.time() >= o.settle_after &&
+        obs.kinetic_energy <= o.settle_fraction * ke_peak)
+      stage = Stage::heat;
+    if (stage == Stage::flow) solver.step(); else solver.step_heat_only();
+    if (dt_first == 0.0) dt_first = solver.dt();
+    check_health(solver, stage == Stage::flow ? dt_first : 0.0, o.dt_collapse, lo, hi);
+    obs = observe(P, c.reference, c.dx);
+    ke_peak = std::max(ke_peak, obs.kinetic_energy);
+    if (std::isnan(icing_time) && obs.frozen_fraction >= o.icing_threshold) icing_time = solver.time();
+    const bool stop = obs.frozen_fraction >= o.stop_frozen_fraction;
+    const bool due = o.every <= 0.0 || solver.time() >= next_output - 1e-12 * o.t_end ||
+                     (o.every_steps > 0 && solver.steps() % o.every_steps == 0) || stop || solver.time() >= o.t_end;
+    if (due) {
+      while (next_output <= solver.time()) next_output += o.every > 0.0 ? o.every : o.t_end;
+      fill();
+      co_yield snap;
+    }
+    if (stop) break;
+  }
+}
+
+template Generator<Snapshot<2>> simulate<2>(Case<2>, RunOptions);
+template Generator<Snapshot<3>> simulate<3>(Case<3>, RunOptions);
+template void check_health<2>(const Solver<2>&, double, double, const Vec<2>&, const Vec<2>&);
+template void check_health<3>(const Solver<3>&, double, double, const Vec<3>&, const Vec<3>&);
+
+}  // namespace rime

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+// rime.stepper: simulate(case, options) is a generator of snapshots; the library owns the loop.
+module;
+#include <coroutine>
+#include <cstddef>
+#include <limits>
+#include <span>
+export module rime.stepper;
+export import :generator;
+export import rime.observe;
+export import rime.integrate;
+
+export namespace rime {
+
+enum class Stage { flow, heat };
+
+struct RunOptions {
+  double t_end = 1e-3;                 // s
+  double every = 0.0;                  // output interval, s (0: every step)
+  long every_steps = 0;                // output every n steps as well (0: off)
+  long max_steps = std::numeric_limits<long>::max();
+  double stop_frozen_fraction = 2.0;   // stop once this frozen fraction is reached (> 1: never)
+  double icing_threshold = 0.999;      // frozen fraction that defines the icing time
+  // Heat stage: once the flow has settled (kinetic energy below settle_fraction of its peak, after
+  // settle_after seconds), the particles are held in place and only heat and freezing are stepped,
+  // with the heat-conduction time step. Remaining liquid is treated as at rest.
+  bool heat_stage = true;
+  double settle_fraction = 0.01;
+  double settle_after = 0.0;           // s
+  double dt_collapse = 1e-3;           // instability: dt below this fraction of the first dt
+};
+
+// A view of the live state: the spans point into the solver's particle arrays (no copies) and are
+// valid until the generator resumes.
+template <int D> struct Snapshot {
+  double t = 0.0, dt = 0.0;
+  long step = 0;
+  Stage stage = Stage::flow;
+  std::span<const Vec<D>> x, v;
+  std::span<const double> rho, p, T, phi;
+  std::span<const Kind> kind;
+  Observables obs;
+  const Solver<D>* solver = nullptr;
+};
+
+// Steps the case until t_end, a stop condition, or the caller's break; throws InstabilityError with
+// the cause, step, time and particle when the state becomes unphysical.
+template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions options);
+
+// Checks one step's state: finite fields, density band, particles inside the domain, dt collapse.
+template <int D> void check_health(const Solver<D>& s, double dt_first, double dt_collapse, const Vec<D>& lo,
+                                   const Vec<D>& hi);
+
+}  // namespace rime

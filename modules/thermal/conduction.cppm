@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+// rime.thermal:conduction: SPH heat conduction and the work terms of the energy equation (eq. 6/14).
+module;
+#include <cmath>
+export module rime.thermal:conduction;
+import rime.fluid;
+
+export namespace rime {
+
+// Interface conductance of a pair: the paper's lambda_i + lambda_j, or the series-resistance
+// (harmonic) 4 lambda_i lambda_j / (lambda_i + lambda_j) of Cleary & Monaghan 1999. Both give 2 lambda
+// for equal conductivities.
+struct ArithmeticInterface {
+  static double conductance(double a, double b) { return a + b; }
+};
+struct HarmonicInterface {
+  static double conductance(double a, double b) { return a + b > 0.0 ? 4.0 * a * b / (a + b) : 0.0; }
+};
+
+// eq. 6/14, conduction, read with the paper's grad_j W (so with grad_i W its leading minus goes):
+// de_i/dt = (V_i / m_i) sum_j V_j K_ij (T_i - T_j) x_ij . grad_i W_ij / (|x_ij|^2 + 0.01 h^2),
+// with m_i the thermal mass. The plain gradient keeps the pair sum antisymmetric, so the heat that
+// leaves i enters j and total energy is conserved to round-off.
+template <int D, class Interface> struct HeatConduction {
+  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+    const auto& P = c.P;
+    const double K = Interface::conductance(c.aux.lambda[q.i], c.aux.lambda[q.j]);
+    const double F = q.xij.dot(q.gradW) / (q.r * q.r + 0.01 * c.k.h * c.k.h);
+    s.de += P.V(q.i) / P.m_th[q.i] * P.V(q.j) * K * (P.T[q.i] - P.T[q.j]) * F;
+  }
+};
+
+// eq. 6/14, pressure work and viscous heating between liquid particles (grad_j W reading, as above):
+// de_i/dt += 1/2 sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) v_ij . grad_i W_ij
+//          - 1/2 sum_j m_j (mu_i + mu_j)/(rho_i rho_j) x_ij . grad_i W_ij / (|x_ij|^2 + 0.01 h^2) |v_ij|^2
+template <int D> struct WorkTerms {
+  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+    const auto& P = c.P;
+    if (P.kind[q.j] != Kind::fluid) return;
+    const Vec<D> vij = P.v[q.i] - P.v[q.j];
+    const double pr = P.p[q.i] / (P.rho[q.i] * P.rho[q.i]) + P.p[q.j] / (P.rho[q.j] * P.rho[q.j]);
+    const double F = q.xij.dot(q.gradW) / (q.r * q.r + 0.01 * c.k.h * c.k.h);
+    s.de += 0.5 * P.m[q.j] * (pr * vij.dot(q.gradW) - 2.0 * c.k.mu / (P.rho[q.i] * P.rho[q.j]) * F * vij.squaredNorm());
+  }
+};
+
+}  // namespace rime

@@ -1,0 +1,17 @@
+# SPDX-License-Identifier: MIT
+find_package(Catch2 3 REQUIRED)
+include(Catch)
+
+file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(rime_unit ${unit_sources})
+target_link_libraries(rime_unit PRIVATE rime Catch2::Catch2WithMain rime_warnings)
+catch_discover_tests(rime_unit ADD_TAGS_AS_LABELS WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES ENVIRONMENT "RIME_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+
+file(GLOB acceptance_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/acceptance/*.cpp)
+if(acceptance_sources)
+  add_executable(rime_acceptance ${acceptance_sources})
+  target_link_libraries(rime_acceptance PRIVATE rime Catch2::Catch2WithMain rime_warnings)
+  target_compile_definitions(rime_acceptance PRIVATE RIME_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  catch_discover_tests(rime_acceptance ADD_TAGS_AS_LABELS WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()

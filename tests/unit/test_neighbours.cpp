@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+#include <catch2/catch_test_macros.hpp>
+#include <algorithm>
+#include <random>
+#include <set>
+#include <utility>
+#include <vector>
+import rime;
+
+using namespace rime;
+
+namespace {
+template <int D> std::vector<Vec<D>> cloud(std::size_t n, double size, double spacing, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, size);
+  std::vector<Vec<D>> x(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int a = 0; a < D; ++a) x[i][a] = u(rng);
+    if (i % 5 == 0)  // a fifth sit exactly on cell boundaries
+      for (int a = 0; a < D; ++a) x[i][a] = std::floor(x[i][a] / spacing) * spacing;
+  }
+  return x;
+}
+
+template <int D> void check_against_brute_force(std::size_t n, double size, double radius) {
+  const auto x = cloud<D>(n, size, radius, 42u + D);
+  NeighbourSearch<D> search(radius, 0.0);
+  search.build(x);
+  const Gaussian<D> kernel{radius / 3.0};  // support = radius
+  PairList<D> pl;
+  search.refresh(x, kernel, pl);
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::set<std::uint32_t> fast(pl.j.begin() + pl.start[i], pl.j.begin() + pl.start[i] + pl.count[i]);
+    std::set<std::uint32_t> brute;
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i && (x[i] - x[j]).norm() < radius) brute.insert(static_cast<std::uint32_t>(j));
+    REQUIRE(fast == brute);
+    total += brute.size();
+  }
+  CHECK(total == pl.pairs());
+  CHECK(total > n);  // the clouds are dense enough to test something
+}
+}  // namespace
+
+TEST_CASE("neighbour search equals an N^2 brute force on random clouds in 2-D", "[neighbours]") {
+  check_against_brute_force<2>(1500, 1.0, 0.05);
+}
+
+TEST_CASE("neighbour search equals an N^2 brute force on random clouds in 3-D", "[neighbours]") {
+  check_against_brute_force<3>(1500, 1.0, 0.12);
+}
+
+TEST_CASE("the candidate lists are rebuilt only after a displacement of half the skin", "[neighbours]") {
+  auto x = cloud<2>(200, 1.0, 0.1, 7u);
+  NeighbourSearch<2> search(0.1, 0.02);
+  search.update(x);
+  CHECK(search.builds() == 1);
+  for (auto& p : x) p[0] += 0.009;
+  search.update(x);
+  CHECK(search.builds() == 1);
+  x[3][1] += 0.002;  // now 0.0092 > 0.01? no: this one moved sqrt(0.009^2 + 0.002^2) = 0.0092
+  search.update(x);
+  CHECK(search.builds() == 1);
+  x[3][1] += 0.01;
+  search.update(x);
+  CHECK(search.builds() == 2);
+}
