@@ -15,8 +15,13 @@ target_sources(rime
     scene/scene.cppm
     observe/observe.cppm
     stepper/generator.cppm stepper/stepper.cppm
+    cases/cases.cppm
+    verify/verify.cppm
+    io/io.cppm
     rime.cppm
   PRIVATE
     stepper/simulate.cpp
+    io/writer.cpp
+    verify/fluid_cases.cpp verify/flow_cases.cpp verify/thermal_cases.cpp verify/registry.cpp
 )
-target_link_libraries(rime PUBLIC rime_abi Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:rime_warnings>)
+target_link_libraries(rime PUBLIC rime_abi Eigen3::Eigen PRIVATE HDF5::HDF5 $<BUILD_INTERFACE:rime_warnings>)

@@ -13,3 +13,6 @@ export import rime.integrate;
 export import rime.scene;
 export import rime.observe;
 export import rime.stepper;
+export import rime.cases;
+export import rime.verify;
+export import rime.io;

@@ -4,7 +4,7 @@ include(Catch)
 
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(rime_unit ${unit_sources})
-target_link_libraries(rime_unit PRIVATE rime Catch2::Catch2WithMain rime_warnings)
+target_link_libraries(rime_unit PRIVATE rime Catch2::Catch2WithMain HDF5::HDF5 rime_warnings)
 catch_discover_tests(rime_unit ADD_TAGS_AS_LABELS WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES ENVIRONMENT "RIME_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 

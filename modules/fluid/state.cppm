@@ -56,7 +56,10 @@ template <int D> struct Pair {
 template <int D> struct Rates {
   std::vector<double> drho, de;
   std::vector<Vec<D>> dv;
-  void resize(std::size_t N) { drho.assign(N, 0.0); de.assign(N, 0.0); dv.assign(N, Vec<D>::Zero()); }
+  std::vector<Vec<D>> dx;  // advection velocity (v with the correction of eq. 34)
+  void resize(std::size_t N) {
+    drho.assign(N, 0.0); de.assign(N, 0.0); dv.assign(N, Vec<D>::Zero()); dx.assign(N, Vec<D>::Zero());
+  }
 };
 
 // Runs f(i) for every particle, in parallel; f writes only to index i (gather), so results do not
@@ -68,11 +71,11 @@ template <class F> void for_each_particle(std::size_t n, F&& f) {
 
 // Calls term(pair) for every neighbour j of i, in the pair list's fixed order.
 template <int D, class F>
-void for_each_pair(const PairList<D>& pl, const AuxFields<D>& aux, const Particles<D>& P, std::size_t i, F&& f) {
+void for_each_pair(const PairList<D>& pl, const AuxFields<D>& aux, std::size_t i, F&& f) {
   const std::uint32_t b = pl.start[i], e = b + pl.count[i];
   for (std::uint32_t k = b; k < e; ++k) {
     const std::size_t j = pl.j[k];
-    f(Pair<D>{i, j, P.x[i] - P.x[j], pl.r[k], pl.W[k], pl.gradW[k], aux.L[i] * pl.gradW[k]});
+    f(Pair<D>{i, j, pl.xij[k], pl.r[k], pl.W[k], pl.gradW[k], aux.L[i] * pl.gradW[k]});
   }
 }
 

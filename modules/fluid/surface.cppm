@@ -25,28 +25,42 @@ template <int D> struct SmoothedColour {
 };
 
 // eq. 20: n_i = sum_j V_j (cbar_j - cbar_i) grad^C_i W_ij; points into the liquid.
-// eq. 21: nhat_i = n_i/|n_i| where |n_i| > 0.01/h, else 0.
+// eq. 21: nhat_i = n_i/|n_i| where |n_i| > epsilon/h, else 0. The paper's epsilon = 0.01 admits particles
+// about 2h deep whose colour gradient is lattice noise; their curvature is then noise too and a drop at
+// rest spins up and breaks (R/dx = 20: kinetic energy x100 in 10 ms). rime's default is 0.05 (stable
+// over four capillary times in the Laplace test); 0.2 already cuts real surface particles.
 template <int D> struct ColourGradient {
   Vec<D> operator()(const Context<D>& c, const Pair<D>& q) const {
     return q.gradWc * (c.P.V(q.j) * (c.aux.cbar[q.j] - c.aux.cbar[q.i]));
   }
-  static Vec<D> unit(const Vec<D>& n, double h) {
+  static Vec<D> unit(const Vec<D>& n, double h, double epsilon) {
     const double a = n.norm();
-    return a > 0.01 / h ? Vec<D>(n / a) : Vec<D>::Zero();
+    return a > epsilon / h ? Vec<D>(n / a) : Vec<D>::Zero();
   }
 };
 
-// eq. 22-23: kappa_i = sum_j V_j (nhat_j - nhat_i) . grad^C_i W_ij over liquid neighbours, and
-// f_i = -(sigma/rho_i) kappa_i n_i. With grad_i W (x_ij = x_i - x_j) the paper's leading minus of
-// eq. 22 goes (the paper's signs follow grad_j W): the 2-D Laplace test decides the sign, a circular
-// drop must end with its inside pressure above the outside by sigma/R.
+// eq. 22-23: kappa_i = sum_j V_j (nhat_j - nhat_i) . grad^C_i W_ij and f_i = -(sigma/rho_i) kappa_i n_i.
+// With grad_i W (x_ij = x_i - x_j) the paper's leading minus of eq. 22 goes (the paper's signs follow
+// grad_j W); the 2-D Laplace test decides the sign: a circular drop must end with its inside pressure
+// above the outside by sigma/R. As printed, the sum runs over neighbours whose normal is cut to 0 by
+// eq. 21 and the curvature of the layer where normals switch on is wrong by O(1/h); a drop at rest then
+// spins up and breaks. So, after Morris (2000), only pairs where both normals are valid count, and the
+// sum is renormalised by sum_j V_j W_ij over those pairs (self term included).
+// In a single-phase drop the particles only sample the liquid half of the smoothed interface: cbar falls
+// from 1 inside to 1/2 at the surface (exactly 1/2 for a flat one), so |n| integrates to 1/2 across it
+// and the printed force gives half the Laplace jump. The force is therefore doubled, as if the missing
+// outer half were there (the Laplace test measures it).
 template <int D> struct SurfaceTension {
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
-    if (c.P.kind[q.j] == Kind::wall) return;
-    s.kappa += c.P.V(q.j) * (c.aux.nhat[q.j] - c.aux.nhat[q.i]).dot(q.gradWc);
+    const auto& nh = c.aux.nhat;
+    if (c.P.kind[q.j] == Kind::wall || nh[q.i].isZero() || nh[q.j].isZero()) return;
+    s.kappa += c.P.V(q.j) * (nh[q.j] - nh[q.i]).dot(q.gradWc);
+    s.shepard += c.P.V(q.j) * q.W;
   }
-  Vec<D> force(const Context<D>& c, std::size_t i, double kappa) const {
-    return c.aux.n[i] * (-c.k.sigma / c.P.rho[i] * kappa);
+  Vec<D> force(const Context<D>& c, std::size_t i, const RateSum<D>& s) const {
+    if (c.aux.nhat[i].isZero()) return Vec<D>::Zero();
+    const double kappa = s.kappa / (s.shepard + c.P.V(i) * c.W0);
+    return c.aux.n[i] * (-2.0 * c.k.sigma / c.P.rho[i] * kappa);
   }
 };
 
@@ -62,13 +76,15 @@ template <int D> struct WallPressure {
   static double pressure(const Sum& s) { return s.W > 0.0 ? s.pW / s.W : 0.0; }
 };
 
-// eq. 34: v_i <- v_i - beta sum_j m_j v_ij W_ij / ((rho_i + rho_j)/2), liquid pairs only.
+// eq. 34, read as Monaghan's XSPH (its reference [17]): the particle moves with
+// v_i - beta sum_j m_j v_ij W_ij / ((rho_i + rho_j)/2), liquid pairs only. Applied to the advection
+// velocity rather than to v itself, so the smoothing does not depend on the number of steps.
 template <int D> struct VelocityCorrection {
   double beta = 0.05;
-  Vec<D> operator()(const Context<D>& c, const Pair<D>& q) const {
+  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& P = c.P;
-    if (P.kind[q.j] != Kind::fluid) return Vec<D>::Zero();
-    return (P.v[q.i] - P.v[q.j]) * (-beta * P.m[q.j] * q.W / (0.5 * (P.rho[q.i] + P.rho[q.j])));
+    if (P.kind[q.j] != Kind::fluid) return;
+    s.dx += (P.v[q.i] - P.v[q.j]) * (-beta * P.m[q.j] * q.W / (0.5 * (P.rho[q.i] + P.rho[q.j])));
   }
 };
 

@@ -10,8 +10,9 @@ import :state;
 export namespace rime {
 
 template <int D> struct RateSum {
-  double drho = 0.0, de = 0.0, kappa = 0.0;
+  double drho = 0.0, de = 0.0, kappa = 0.0, shepard = 0.0;
   Vec<D> dv = Vec<D>::Zero();
+  Vec<D> dx = Vec<D>::Zero();  // correction of the advection velocity (eq. 34)
 };
 
 // eq. 7: p = c^2 (rho - rho_0)

@@ -27,6 +27,7 @@ struct ModelOptions {
   double delta = 0.1;                // delta-SPH, eq. 16
   double beta_xsph = 0.05;           // velocity correction, eq. 34
   double min_correction_eigenvalue = 0.2;
+  double normal_threshold = 0.05;    // eq. 21's epsilon in |n| > epsilon/h (paper: 0.01; see ColourGradient)
   InterfaceConductance interface = InterfaceConductance::harmonic;
   IceConductivityCorrection ice{};
   bool heat = true;                  // energy equation on

@@ -24,6 +24,8 @@ template <int D> struct SolverSetup {
   double contact_angle_deg = 90.0;   // wall wettability, eq. 24
   double impact_speed = 0.0;         // v_0 of eq. 33, m/s
   double wall_conductivity = 237.0;  // lambda_s of eq. 32, W/(m K)
+  Vec<D> period = Vec<D>::Zero();    // > 0: that axis is periodic with this length, m
+  Vec<D> origin = Vec<D>::Zero();    // start of the periodic interval, m
 };
 
 template <int D> class Solver {
@@ -59,10 +61,9 @@ private:
   void colour_sweep();
   void normal_sweep();
   template <class Interface> void rates_sweep(bool flow);
-  void velocity_correction();
   void thermo_update() { if (S_.options.heat) update_thermodynamic_state(P_, S_.materials, aux_.lambda, lambda_ice_); }
   TimeStepBounds stable_bounds(bool flow) const;
-  template <class F> void advance(double dt, bool flow, F&& from);
+  void advance(double dt, bool flow);
 
   SolverSetup<D> S_;
   Particles<D>& P_ = S_.particles;
@@ -76,6 +77,7 @@ private:
   TimeStepBounds bounds_;
   std::vector<Vec<D>> x0_, v0_;
   std::vector<double> rho0_, e0_;
+  bool pairs_fresh_ = false;  // pair cache valid for the current positions (heat stage)
   double heat_rate_to_held_ = 0.0, heat_to_held_ = 0.0;
   double t_ = 0.0, dt_ = 0.0;
   long n_ = 0;
@@ -94,7 +96,8 @@ Solver<D>::Solver(SolverSetup<D> setup)
       kernel_(detail::make_kernel<D>(S_.options.kernel, S_.constants.h)),
       W0_(std::visit([](const auto& k) { return k.W(0.0); }, kernel_)),
       lambda_ice_(S_.options.ice.lambda_ice(S_.wall_conductivity, S_.materials.at(0).lambda_s, S_.impact_speed)),
-      search_(std::visit([](const auto& k) { return k.support(); }, kernel_), 0.1 * S_.constants.h) {
+      search_(std::visit([](const auto& k) { return k.support(); }, kernel_), 0.1 * S_.constants.h, S_.period,
+              S_.origin) {
   const std::size_t N = P_.size();
   aux_.resize(N);
   rates_.resize(N);
@@ -112,8 +115,11 @@ template <int D> void Solver<D>::evaluate(bool flow) {
   for_each_particle(P_.size(), [&](std::size_t i) {
     if (P_.kind[i] == Kind::fluid) P_.p[i] = equation_of_state(P_.rho[i], k.rho0, k.c0);
   });
-  search_.update(P_.x);
-  std::visit([&](const auto& kern) { search_.refresh(P_.x, kern, pairs_); }, kernel_);
+  if (flow || !pairs_fresh_) {  // in the heat stage nothing moves: the pair cache stays valid
+    search_.update(P_.x);
+    std::visit([&](const auto& kern) { search_.refresh(P_.x, kern, pairs_); }, kernel_);
+    pairs_fresh_ = !flow;
+  }
   if (flow) {
     solid_sweep();
     colour_sweep();
@@ -132,7 +138,7 @@ template <int D> void Solver<D>::solid_sweep() {
     if (!is_solid(P_.kind[i])) return;
     typename WallPressure<D>::Sum s;
     double cover = 0.0;
-    for_each_pair(pairs_, aux_, P_, i, [&](const Pair<D>& q) {
+    for_each_pair(pairs_, aux_, i, [&](const Pair<D>& q) {
       WallPressure<D>{}(c, q, s);
       if (P_.kind[q.j] != Kind::wall) cover += P_.V(q.j) * q.W;
     });
@@ -156,7 +162,7 @@ template <int D> void Solver<D>::colour_sweep() {
   for_each_particle(P_.size(), [&](std::size_t i) {
     Mat<D> B = Mat<D>::Zero();
     double cbar = colour ? SmoothedColour<D>{}.self(c, i) : 0.0;
-    for_each_pair(pairs_, aux_, P_, i, [&](const Pair<D>& q) {
+    for_each_pair(pairs_, aux_, i, [&](const Pair<D>& q) {
       B -= q.gradW * q.xij.transpose() * P_.V(q.j);
       if (colour) cbar += SmoothedColour<D>{}(c, q);
     });
@@ -173,9 +179,9 @@ template <int D> void Solver<D>::normal_sweep() {
   for_each_particle(P_.size(), [&](std::size_t i) {
     Vec<D> n = Vec<D>::Zero();
     if (P_.kind[i] == Kind::fluid)
-      for_each_pair(pairs_, aux_, P_, i, [&](const Pair<D>& q) { n += ColourGradient<D>{}(c, q); });
+      for_each_pair(pairs_, aux_, i, [&](const Pair<D>& q) { n += ColourGradient<D>{}(c, q); });
     aux_.n[i] = n;
-    aux_.nhat[i] = ColourGradient<D>::unit(n, h);
+    aux_.nhat[i] = ColourGradient<D>::unit(n, h, S_.options.normal_threshold);
   });
 }
 
@@ -185,7 +191,7 @@ template <int D> template <class Interface> void Solver<D>::rates_sweep(bool flo
   const auto& o = S_.options;
   const auto flow_terms = std::make_tuple(Continuity<D>{}, DensityDiffusion<D>{o.delta}, PressureGradient<D>{},
                                           ArtificialViscosity<D>{o.alpha_pi}, LaminarViscosity<D>{},
-                                          WallRepulsion<D>{}, SurfaceTension<D>{});
+                                          WallRepulsion<D>{}, SurfaceTension<D>{}, VelocityCorrection<D>{o.beta_xsph});
   const HeatConduction<D, Interface> conduction{};
   const WorkTerms<D> work{};
   const bool heat = o.heat, work_on = o.heat && o.work_terms;
@@ -194,17 +200,18 @@ template <int D> template <class Interface> void Solver<D>::rates_sweep(bool flo
     const bool liquid = P_.kind[i] == Kind::fluid;
     const bool conducts = heat;  // held particles too: their rate books the heat they take in
     if (flow && liquid) {
-      for_each_pair(pairs_, aux_, P_, i, [&](const Pair<D>& q) {
+      for_each_pair(pairs_, aux_, i, [&](const Pair<D>& q) {
         std::apply([&](const auto&... term) { (term(c, q, s), ...); }, flow_terms);
         if (conducts) conduction(c, q, s);
         if (work_on) work(c, q, s);
       });
-      s.dv += S_.constants.g + SurfaceTension<D>{}.force(c, i, s.kappa);
+      s.dv += S_.constants.g + SurfaceTension<D>{}.force(c, i, s);
     } else if (conducts) {
-      for_each_pair(pairs_, aux_, P_, i, [&](const Pair<D>& q) { conduction(c, q, s); });
+      for_each_pair(pairs_, aux_, i, [&](const Pair<D>& q) { conduction(c, q, s); });
     }
     rates_.drho[i] = s.drho;
     rates_.dv[i] = s.dv;
+    rates_.dx[i] = liquid ? Vec<D>(P_.v[i] + s.dx) : Vec<D>::Zero();
     rates_.de[i] = conducts ? s.de : 0.0;
   });
   double held = 0.0;
@@ -241,12 +248,15 @@ template <int D> TimeStepBounds Solver<D>::stable_bounds(bool flow) const {
   return b;
 }
 
-// q = q0 + dt * rate for the integrated fields; `from` says whether positions start from x0 (corrector).
-template <int D> template <class F> void Solver<D>::advance(double dt, bool flow, F&& from) {
+// q = q0 + dt * rate for the integrated fields.
+template <int D> void Solver<D>::advance(double dt, bool flow) {
   const bool heat = S_.options.heat;
   for_each_particle(P_.size(), [&](std::size_t i) {
     if (flow && P_.kind[i] == Kind::fluid) {
-      P_.x[i] = x0_[i] + from(i) * dt;
+      P_.x[i] = x0_[i] + rates_.dx[i] * dt;
+      for (int a = 0; a < D; ++a)
+        if (S_.period[a] > 0.0)
+          P_.x[i][a] -= S_.period[a] * std::floor((P_.x[i][a] - S_.origin[a]) / S_.period[a]);
       P_.v[i] = v0_[i] + rates_.dv[i] * dt;
       P_.rho[i] = rho0_[i] + dt * rates_.drho[i];
     }
@@ -257,12 +267,11 @@ template <int D> template <class F> void Solver<D>::advance(double dt, bool flow
 template <int D> void Solver<D>::step() {
   dt_ = S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.min();
   x0_ = P_.x; v0_ = P_.v; rho0_ = P_.rho; e0_ = P_.e;
-  advance(0.5 * dt_, true, [&](std::size_t i) -> const Vec<D>& { return v0_[i]; });  // eq. 35
+  advance(0.5 * dt_, true);  // eq. 35
   thermo_update();
   evaluate(true);
-  advance(dt_, true, [&](std::size_t i) -> Vec<D> { return P_.v[i]; });  // eq. 36, doubled: x0 + dt v^{n+1/2}
+  advance(dt_, true);  // eq. 36 doubled: q^{n+1} = 2 qbar^{n+1/2} - q^n = q^n + dt rate^{n+1/2}
   heat_to_held_ += dt_ * heat_rate_to_held_;
-  velocity_correction();
   thermo_update();
   freeze_solidified(P_);
   t_ += dt_;
@@ -273,29 +282,16 @@ template <int D> void Solver<D>::step() {
 template <int D> void Solver<D>::step_heat_only() {
   dt_ = S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.heat;
   e0_ = P_.e;
-  advance(0.5 * dt_, false, [](std::size_t) { return Vec<D>::Zero(); });
+  advance(0.5 * dt_, false);
   thermo_update();
   evaluate(false);
-  advance(dt_, false, [](std::size_t) { return Vec<D>::Zero(); });
+  advance(dt_, false);
   heat_to_held_ += dt_ * heat_rate_to_held_;
   thermo_update();
   freeze_solidified(P_);
   t_ += dt_;
   ++n_;
   evaluate(false);
-}
-
-// eq. 34, with the pair cache of the corrector stage.
-template <int D> void Solver<D>::velocity_correction() {
-  if (S_.options.beta_xsph <= 0.0) return;
-  const auto c = context();
-  const VelocityCorrection<D> term{S_.options.beta_xsph};
-  std::vector<Vec<D>> dv(P_.size(), Vec<D>::Zero());
-  for_each_particle(P_.size(), [&](std::size_t i) {
-    if (P_.kind[i] != Kind::fluid) return;
-    for_each_pair(pairs_, aux_, P_, i, [&](const Pair<D>& q) { dv[i] += term(c, q); });
-  });
-  for (std::size_t i = 0; i < P_.size(); ++i) P_.v[i] += dv[i];
 }
 
 }  // namespace rime

@@ -19,6 +19,7 @@ export namespace rime {
 // Pair lists are full (j sees i and i sees j) so every sweep is a gather: deterministic, no atomics.
 template <int D> struct PairList {
   std::vector<std::uint32_t> start, count, j;
+  std::vector<Vec<D>> xij;    // x_i - x_j, the minimum image on periodic axes
   std::vector<double> r, W;
   std::vector<Vec<D>> gradW;  // grad_i W_ij, uncorrected
   std::size_t pairs() const {
@@ -31,10 +32,24 @@ template <int D> struct PairList {
 template <int D> class NeighbourSearch {
 public:
   // radius: kernel support; skin: extra distance so the candidate lists outlive small displacements.
-  NeighbourSearch(double radius, double skin) : radius_(radius), skin_(skin) {
+  // period[a] > 0 makes axis a periodic with that length, starting at origin[a].
+  NeighbourSearch(double radius, double skin, Vec<D> period = Vec<D>::Zero(), Vec<D> origin = Vec<D>::Zero())
+      : radius_(radius), skin_(skin), period_(period), origin_(origin) {
     require(radius > 0.0, "neighbour radius", radius, "> 0 m");
     require(skin >= 0.0, "neighbour skin", skin, ">= 0 m");
+    for (int a = 0; a < D; ++a)
+      if (period[a] > 0.0) require(period[a] >= 3.0 * (radius + skin), "periodic length", period[a], ">= 3 (support + skin)");
   }
+
+  // x_i - x_j, wrapped to the nearest image on periodic axes.
+  Vec<D> separation(const Vec<D>& xi, const Vec<D>& xj) const {
+    Vec<D> d = xi - xj;
+    for (int a = 0; a < D; ++a)
+      if (period_[a] > 0.0) d[a] -= period_[a] * std::round(d[a] / period_[a]);
+    return d;
+  }
+  const Vec<D>& period() const { return period_; }
+  const Vec<D>& origin() const { return origin_; }
 
   double radius() const { return radius_; }
   std::size_t builds() const { return builds_; }
@@ -52,6 +67,7 @@ public:
     out.start = start_;
     out.count.assign(n, 0);
     out.j.resize(cand_.size());
+    out.xij.resize(cand_.size());
     out.r.resize(cand_.size());
     out.W.resize(cand_.size());
     out.gradW.resize(cand_.size());
@@ -61,10 +77,10 @@ public:
       std::uint32_t k = start_[i];
       for (std::uint32_t c = start_[i]; c < start_[i + 1]; ++c) {
         const std::uint32_t jj = cand_[c];
-        const Vec<D> xij = x[i] - x[jj];
+        const Vec<D> xij = separation(x[i], x[jj]);
         const double rij = xij.norm();
         if (rij >= support) continue;
-        out.j[k] = jj; out.r[k] = rij; out.W[k] = kernel.W(rij); out.gradW[k] = kernel.gradW(xij, rij);
+        out.j[k] = jj; out.xij[k] = xij; out.r[k] = rij; out.W[k] = kernel.W(rij); out.gradW[k] = kernel.gradW(xij, rij);
         ++k;
       }
       out.count[i] = k - start_[i];
@@ -80,11 +96,12 @@ private:
   bool moved_too_far(const std::vector<Vec<D>>& x) const {
     double worst = 0.0;
 #pragma omp parallel for reduction(max : worst) schedule(static)
-    for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, (x[i] - x0_[i]).squaredNorm());
+    for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, separation(x[i], x0_[i]).squaredNorm());
     return !(std::sqrt(worst) <= 0.5 * skin_);  // also true for NaN positions
   }
 
   double radius_, skin_;
+  Vec<D> period_, origin_;
   std::vector<Vec<D>> x0_;
   std::vector<std::uint32_t> start_, cand_;
   std::size_t builds_ = 0;
@@ -100,8 +117,21 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
     lo = lo.cwiseMin(xi); hi = hi.cwiseMax(xi);
   }
   std::array<long, D> dims;
-  for (int a = 0; a < D; ++a) dims[a] = n ? static_cast<long>((hi[a] - lo[a]) / cell) + 1 : 1;
-  auto coord = [&](const Vec<D>& xi, int a) { return static_cast<long>((xi[a] - lo[a]) / cell); };
+  std::array<double, D> width;  // cell width per axis: on a periodic axis the period splits into whole cells
+  for (int a = 0; a < D; ++a) {
+    if (period_[a] > 0.0) {
+      lo[a] = origin_[a];
+      dims[a] = static_cast<long>(period_[a] / cell);
+      width[a] = period_[a] / static_cast<double>(dims[a]);
+    } else {
+      dims[a] = n ? static_cast<long>((hi[a] - lo[a]) / cell) + 1 : 1;
+      width[a] = cell;
+    }
+  }
+  auto coord = [&](const Vec<D>& xi, int a) {
+    const long c = static_cast<long>(std::floor((xi[a] - lo[a]) / width[a]));
+    return period_[a] > 0.0 ? ((c % dims[a]) + dims[a]) % dims[a] : c;
+  };
   auto linear = [&](const std::array<long, D>& c) {
     long id = 0;
     for (int a = D - 1; a >= 0; --a) id = id * dims[a] + c[a];
@@ -133,12 +163,16 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
     while (true) {
       std::array<long, D> c;
       bool inside = true;
-      for (int a = 0; a < D; ++a) { c[a] = c0[a] + d[a]; inside = inside && c[a] >= 0 && c[a] < dims[a]; }
+      for (int a = 0; a < D; ++a) {
+        c[a] = c0[a] + d[a];
+        if (period_[a] > 0.0) c[a] = (c[a] + dims[a]) % dims[a];
+        inside = inside && c[a] >= 0 && c[a] < dims[a];
+      }
       if (inside) {
         const long id = linear(c);
         for (std::uint32_t k = cell_start[id]; k < cell_start[id + 1]; ++k) {
           const std::uint32_t jj = order[k];
-          if (jj != i && (x[i] - x[jj]).squaredNorm() < reach2) f(jj);
+          if (jj != i && separation(x[i], x[jj]).squaredNorm() < reach2) f(jj);
         }
       }
       int a = 0;

@@ -5,6 +5,7 @@ module;
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <variant>
@@ -30,6 +31,8 @@ template <int D> struct Body {
   Vec<D> velocity = Vec<D>::Zero();   // m/s
   double temperature = 20.0;          // C
   Thermal thermal = Thermal::free;
+  bool hydrostatic = false;           // start liquid at rho_0 (1 + g (top - z)/c^2) instead of rho_0
+  std::function<Vec<D>(const Vec<D>&)> velocity_field{};  // if set, the initial velocity at x
 };
 
 // Where the observers look: the droplet's symmetry axis, radius and the wall's top face.
@@ -51,6 +54,8 @@ template <int D> struct Case {
   double sound_speed = 0.0;                  // m/s; 0: the default rule (default_sound_speed)
   ModelOptions model{};
   Reference<D> reference{};
+  Vec<D> period = Vec<D>::Zero();            // > 0: periodic axis of that length, m
+  Vec<D> origin = Vec<D>::Zero();            // where the periodic interval starts, m
 };
 
 // Default sound speed: 10 x the largest of the body speeds, the capillary speed sqrt(sigma/(rho L))
@@ -72,7 +77,7 @@ template <int D> double default_sound_speed(const Case<D>& c) {
       }
     }, b.shape);
   }
-  if (c.sigma > 0.0 && size < lo) u = std::max(u, std::sqrt(c.sigma / (rho * size)));
+  if (c.sigma > 0.0 && size < std::numeric_limits<double>::max()) u = std::max(u, std::sqrt(c.sigma / (rho * size)));
   if (c.gravity > 0.0 && hi > lo) u = std::max(u, std::sqrt(2.0 * c.gravity * (hi - lo)));
   if (!(u > 0.0)) throw InputError("sound speed: the case has no motion, surface tension or gravity to set it; give sound_speed");
   return 10.0 * u;
@@ -106,9 +111,11 @@ template <int D> SolverSetup<D> make_setup(const Case<D>& c) {
   s.options = c.model;
   s.contact_angle_deg = c.contact_angle_deg;
   s.impact_speed = c.reference.impact_speed;
+  s.period = c.period;
+  s.origin = c.origin;
   const double h = c.model.h_over_dx * c.dx;
   s.constants = {h, c.dx, c.sound_speed > 0.0 ? c.sound_speed : default_sound_speed(c), liquid.rho, liquid.mu,
-                 c.sigma, -c.gravity * up<D>()};
+                 c.sigma, up<D>() * -c.gravity};
   const double V0 = std::pow(c.dx, D);
   for (const auto& b : c.bodies) {
     const Material& mat = c.materials[b.material];
@@ -120,11 +127,16 @@ template <int D> SolverSetup<D> make_setup(const Case<D>& c) {
     double bottom = std::numeric_limits<double>::max();
     for (const auto& x : points) bottom = std::min(bottom, x[D - 1]);
     const double e = mat.curve.enthalpy(b.temperature);
+    double top = -std::numeric_limits<double>::max();
+    for (const auto& x : points) top = std::max(top, x[D - 1] + 0.5 * c.dx);
+    const double c0 = s.constants.c0;
     for (const auto& x : points) {
+      const double rho = b.hydrostatic ? liquid.rho * (1.0 + c.gravity * (top - x[D - 1]) / (c0 * c0)) : liquid.rho;
       const bool held = b.thermal == Thermal::held || (b.thermal == Thermal::far_layer_held && x[D - 1] < bottom + 0.5 * c.dx);
       const double m = liquid.rho * V;
-      s.particles.add(b.kind, x, b.kind == Kind::fluid ? b.velocity : Vec<D>::Zero(), m,
-                      b.kind == Kind::fluid ? m : mat.rho * V, liquid.rho, e, b.material, held);
+      const Vec<D> v = b.kind != Kind::fluid ? Vec<D>::Zero() : b.velocity_field ? b.velocity_field(x) : b.velocity;
+      s.particles.add(b.kind, x, v, m,
+                      b.kind == Kind::fluid ? m : mat.rho * V, rho, e, b.material, held);
       s.particles.T.back() = b.temperature;
     }
     if (b.kind == Kind::wall) s.wall_conductivity = mat.lambda_s;

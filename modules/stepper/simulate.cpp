@@ -47,7 +47,7 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o) {
   // the domain: the initial bounding box grown by its own size on every side
   Vec<D> lo = P.x[0], hi = P.x[0];
   for (const auto& x : P.x) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
-  const Vec<D> grow = (hi - lo).cwiseMax(Vec<D>::Constant(c.dx));
+  const Vec<D> grow = Vec<D>::Constant(std::max((hi - lo).maxCoeff(), c.dx));
   lo -= grow; hi += grow;
 
   Snapshot<D> snap;
@@ -68,8 +68,9 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o) {
   co_yield snap;
   double next_output = o.every;
   while (solver.time() < o.t_end && solver.steps() < o.max_steps) {
-    if (stage == Stage::flow && heat_stage && solver.time() >= o.settle_after &&
-        obs.kinetic_energy <= o.settle_fraction * ke_peak)
+    if (stage == Stage::flow && heat_stage &&
+        ((solver.time() >= o.settle_after && obs.kinetic_energy <= o.settle_fraction * ke_peak) ||
+         solver.time() >= o.flow_until))
       stage = Stage::heat;
     if (stage == Stage::flow) solver.step(); else solver.step_heat_only();
     if (dt_first == 0.0) dt_first = solver.dt();

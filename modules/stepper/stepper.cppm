@@ -27,6 +27,7 @@ struct RunOptions {
   bool heat_stage = true;
   double settle_fraction = 0.01;
   double settle_after = 0.0;           // s
+  double flow_until = 1e300;           // s: the heat stage starts by this time even if still moving
   double dt_collapse = 1e-3;           // instability: dt below this fraction of the first dt
 };
 

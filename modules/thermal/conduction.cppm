@@ -10,11 +10,16 @@ export namespace rime {
 // Interface conductance of a pair: the paper's lambda_i + lambda_j, or the series-resistance
 // (harmonic) 4 lambda_i lambda_j / (lambda_i + lambda_j) of Cleary & Monaghan 1999. Both give 2 lambda
 // for equal conductivities.
+// `held` is the conductance to a particle whose temperature is held (an isothermal wall): for the
+// harmonic form the wall is a perfect conductor (lambda_w -> infinity: 4 lambda_i), so the Dirichlet
+// face lies halfway between the particle layers; the paper's form keeps the wall's own conductivity.
 struct ArithmeticInterface {
   static double conductance(double a, double b) { return a + b; }
+  static double held(double a, double wall) { return a + wall; }
 };
 struct HarmonicInterface {
   static double conductance(double a, double b) { return a + b > 0.0 ? 4.0 * a * b / (a + b) : 0.0; }
+  static double held(double a, double) { return 4.0 * a; }
 };
 
 // eq. 6/14, conduction, read with the paper's grad_j W (so with grad_i W its leading minus goes):
@@ -24,7 +29,10 @@ struct HarmonicInterface {
 template <int D, class Interface> struct HeatConduction {
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& P = c.P;
-    const double K = Interface::conductance(c.aux.lambda[q.i], c.aux.lambda[q.j]);
+    const auto& l = c.aux.lambda;
+    const double K = P.T_held[q.j]   ? Interface::held(l[q.i], l[q.j])
+                     : P.T_held[q.i] ? Interface::held(l[q.j], l[q.i])
+                                     : Interface::conductance(l[q.i], l[q.j]);
     const double F = q.xij.dot(q.gradW) / (q.r * q.r + 0.01 * c.k.h * c.k.h);
     s.de += P.V(q.i) / P.m_th[q.i] * P.V(q.j) * K * (P.T[q.i] - P.T[q.j]) * F;
   }

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+// The rime app's subcommands; each returns the process exit code.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace rime::app {
+
+struct VerifyArgs {
+  std::vector<std::string> names;  // empty: all
+  double scale = 1.0;              // resolution multiplier
+  std::string data_dir = "data";
+};
+int verify(const VerifyArgs&);
+
+// A droplet-impact run as the user describes it (command line or case file).
+struct RunArgs {
+  std::string preset = "hu";       // hu | chen | copper | weber
+  std::string case_file;           // TOML case file (overrides the preset's values it names)
+  double velocity = 2.0;           // m/s
+  double wall_temperature = -25.0; // C
+  double weber = 0.0;              // > 0: set sigma from We = rho v^2 D / sigma
+  int resolution = 10;             // R_d / dx
+  double t_end = 10.0;             // s (the run stops earlier once frozen)
+  double flow_until = 0.0;         // s: the heat stage starts by then (0: 4 R_d / U, about maximum spreading)
+  double every = 2e-4;             // s between field snapshots during the flow stage
+  std::string out = "out";
+  bool quiet = false;
+};
+
+struct RunSummary {
+  double beta_max = 0.0, extent_max = 0.0, icing_time = 0.0, final_frozen = 0.0, wall_seconds = 0.0;
+  long steps = 0, particles = 0;
+  std::string h5, xdmf, csv;
+};
+RunSummary run_case(const RunArgs&, const std::string& stem);
+int run(const RunArgs&);
+
+struct SweepArgs {
+  RunArgs base;
+  std::string vary;                // name=v1,v2,...: velocity | wall_temperature | weber
+  std::string data_dir = "data";
+};
+int sweep(const SweepArgs&);
+
+}  // namespace rime::app

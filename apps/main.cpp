@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+// rime: run cases, sweep the paper's studies, and verify the model. Exit codes: 0 ok, 1 failure, 2 bad input.
+#include "commands.hpp"
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <fmt/format.h>
+import rime;
+
+namespace {
+void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
+  c->add_option("--case", r.preset, "hu | chen | copper | weber")->check(CLI::IsMember({"hu", "chen", "copper", "weber"}));
+  c->add_option("--file", r.case_file, "TOML case file (see cases/*.toml)")->check(CLI::ExistingFile);
+  c->add_option("--velocity", r.velocity, "impact speed, m/s")->check(CLI::Range(0.0, 50.0));
+  c->add_option("--wall-temperature", r.wall_temperature, "wall temperature, C")->check(CLI::Range(-150.0, 0.0));
+  c->add_option("--weber", r.weber, "Weber number rho v^2 D / sigma (sets sigma)")->check(CLI::Range(1e-3, 1e5));
+  c->add_option("--resolution", r.resolution, "droplet radius / particle spacing")->check(CLI::Range(4, 400));
+  c->add_option("--t-end", r.t_end, "end time, s (a run stops once frozen)")->check(CLI::Range(1e-6, 1e4));
+  c->add_option("--flow-until", r.flow_until, "latest start of the heat stage, s")->check(CLI::Range(0.0, 1e4));
+  c->add_option("--every", r.every, "field snapshot interval in the flow stage, s")->check(CLI::Range(1e-7, 1.0));
+  c->add_option("--out", r.out, "output directory");
+  c->add_flag("--quiet", r.quiet, "no progress lines");
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"rime: SPH simulation of water droplets hitting a cold wall, spreading and freezing"};
+  app.require_subcommand(1);
+
+  rime::app::RunArgs run;
+  auto* r = app.add_subcommand("run", "run one droplet impact to complete freezing; writes HDF5 + XDMF + CSV");
+  add_run_options(r, run);
+
+  rime::app::SweepArgs sweep;
+  auto* s = app.add_subcommand("sweep", "run a study and plot icing time and maximum spreading against it");
+  add_run_options(s, sweep.base);
+  s->add_option("--vary", sweep.vary, "velocity=1,1.4,1.7,2 | wall_temperature=-15,-25,-35 | weber=...")->required();
+  s->add_option("--data", sweep.data_dir, "reference data directory");
+
+  rime::app::VerifyArgs verify;
+  auto* v = app.add_subcommand("verify", "run the verification cases against theory and experiment");
+  v->add_option("names", verify.names, "cases to run (default: all)");
+  v->add_option("--scale", verify.scale, "resolution multiplier")->check(CLI::Range(0.25, 16.0));
+  v->add_option("--data", verify.data_dir, "reference data directory")->check(CLI::ExistingDirectory);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (r->parsed()) return rime::app::run(run);
+    if (s->parsed()) return rime::app::sweep(sweep);
+    if (v->parsed()) return rime::app::verify(verify);
+  } catch (const rime::InputError& e) {
+    fmt::print(stderr, "rime: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "rime: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+// `rime sweep`: runs one study (velocity, wall temperature or Weber number), writes a table, SVG plots
+// with the reference curves of data/ overlaid, and a gnuplot script that redraws them from the table.
+#include "commands.hpp"
+#include "svg_plot.hpp"
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+import rime;
+
+namespace rime::app {
+
+namespace {
+std::pair<std::string, std::vector<double>> parse_vary(const std::string& vary) {
+  const auto eq = vary.find('=');
+  if (eq == std::string::npos) throw InputError("--vary '" + vary + "': expected name=v1,v2,...");
+  const std::string name = vary.substr(0, eq);
+  if (name != "velocity" && name != "wall_temperature" && name != "weber")
+    throw InputError("--vary: '" + name + "' is not one of velocity, wall_temperature, weber");
+  std::vector<double> values;
+  std::stringstream ss(vary.substr(eq + 1));
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try { values.push_back(std::stod(item)); } catch (...) { throw InputError("--vary: '" + item + "' is not a number"); }
+  }
+  if (values.empty()) throw InputError("--vary '" + vary + "': no values");
+  return {name, values};
+}
+
+// The 3-D maximum-spreading correlations of data/ for the Hu droplet, as reference curves against velocity.
+std::vector<Series> spreading_references(const std::string& data_dir) {
+  std::ifstream in(data_dir + "/beta_max_correlations_3d.csv");
+  if (!in) return {};
+  std::string line, header;
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(c);
+    if (header.empty()) { header = line; rows.push_back(cells); continue; }
+    if (cells[0] == "hu") rows.push_back(cells);
+  }
+  std::vector<Series> out;
+  for (std::size_t col = 5; rows.size() > 1 && col < rows[0].size(); ++col) {
+    Series s{rows[0][col] + " (3-D correlation)", {}, {}, true};
+    for (std::size_t r = 1; r < rows.size(); ++r) { s.x.push_back(std::stod(rows[r][2])); s.y.push_back(std::stod(rows[r][col])); }
+    out.push_back(s);
+  }
+  return out;
+}
+}  // namespace
+
+int sweep(const SweepArgs& a) {
+  const auto [name, values] = parse_vary(a.vary);
+  std::filesystem::create_directories(a.base.out);
+  const std::string table = a.base.out + "/sweep.csv";
+  std::ofstream csv(table);
+  csv << "# rime sweep of case '" << a.base.preset << "' over " << name << "; R/dx = " << a.base.resolution
+      << "; units: velocity m/s, wall_temperature C, weber 1, beta_max 1, icing_time s, wall_seconds s\n"
+      << name << ",beta_max,extent_max,icing_time,final_frozen_fraction,steps,particles,wall_seconds\n";
+  Series beta{"rime (2-D), wetted R/R_d", {}, {}}, icing{"rime (2-D)", {}, {}};
+  for (double v : values) {
+    RunArgs r = a.base;
+    if (name == "velocity") r.velocity = v;
+    else if (name == "wall_temperature") r.wall_temperature = v;
+    else r.weber = v;
+    r.out = a.base.out + "/" + fmt::format("{}_{:g}", name, v);
+    fmt::print("{} = {:g}\n", name, v);
+    const RunSummary s = run_case(r, "run");
+    csv << v << ',' << s.beta_max << ',' << s.extent_max << ',' << s.icing_time << ',' << s.final_frozen << ',' << s.steps << ','
+        << s.particles << ',' << s.wall_seconds << '\n';
+    csv.flush();
+    beta.x.push_back(v); beta.y.push_back(s.beta_max);
+    icing.x.push_back(v); icing.y.push_back(s.icing_time);
+    fmt::print("  beta_max {:.3f}, icing time {}, {:.1f} s wall\n", s.beta_max,
+               std::isnan(s.icing_time) ? std::string("not reached") : fmt::format("{:.3f} s", s.icing_time), s.wall_seconds);
+  }
+  const std::map<std::string, std::string> label{{"velocity", "impact velocity, m/s"},
+                                                 {"wall_temperature", "wall temperature, C"}, {"weber", "Weber number"}};
+  std::vector<Series> spread{beta};
+  if (name == "velocity" && a.base.preset == "hu")
+    for (auto& s : spreading_references(a.data_dir)) spread.push_back(s);
+  write_svg_plot(a.base.out + "/sweep_beta_max.svg", "maximum spreading, case " + a.base.preset, label.at(name), "R_max / R_d", spread);
+  write_svg_plot(a.base.out + "/sweep_icing_time.svg", "icing time, case " + a.base.preset, label.at(name), "icing time, s", {icing});
+  std::ofstream gp(a.base.out + "/plot_sweep.gp");
+  gp << "# redraws the sweep plots from sweep.csv: gnuplot plot_sweep.gp\nset datafile separator ','\nset terminal svg\n"
+     << "set output 'sweep_beta_max_gnuplot.svg'\nset xlabel '" << label.at(name) << "'\nset ylabel 'R_max / R_d'\n"
+     << "plot 'sweep.csv' using 1:2 with linespoints title 'rime (2-D)'\n"
+     << "set output 'sweep_icing_time_gnuplot.svg'\nset ylabel 'icing time, s'\n"
+     << "plot 'sweep.csv' using 1:4 with linespoints title 'rime (2-D)'\n";
+  fmt::print("wrote {}, {}/sweep_beta_max.svg, {}/sweep_icing_time.svg\n", table, a.base.out, a.base.out);
+  return 0;
+}
+
+}  // namespace rime::app

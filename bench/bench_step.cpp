@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+// One full flow step (two force evaluations) of a 2-D dam break in two configurations: the paper's
+// (Gaussian, h = 1.3 dx, kernel correction) and one matched to DualSPHysics' 2-D dam-break example
+// (Wendland C2, h = sqrt(2) dx, alpha = 0.02, delta = 0.1, no correction, no surface tension, no heat).
+// Column 1 m x 2 m in a 4 m tank; N is set through the spacing. Counter: particle-steps per second.
+#include <benchmark/benchmark.h>
+#include <cmath>
+#include <memory>
+import rime;
+
+using namespace rime;
+
+namespace {
+Case<2> dam_break(long target_particles, bool peer) {
+  Case<2> c;
+  c.name = "dambreak";
+  c.dx = std::sqrt(2.0 / static_cast<double>(target_particles));  // the 1 m x 2 m column holds ~N particles
+  c.sigma = 0.0;
+  c.model.heat = false;
+  if (peer) {
+    c.model.kernel = KernelType::wendland_c2;
+    c.model.h_over_dx = std::sqrt(2.0);
+    c.model.alpha_pi = 0.02;
+    c.model.kernel_correction = false;
+  }
+  const double dx = c.dx;
+  const int L = peer ? 2 : wall_layers(Gaussian<2>{c.model.h_over_dx * dx}.support(), dx);
+  const double t = L * dx, W = std::round(4.0 / dx) * dx, H = std::round(2.0 / dx) * dx, a = std::round(1.0 / dx) * dx;
+  c.bodies.push_back({Box<2>{Vec<2>(0, 0), Vec<2>(a, H)}, Kind::fluid});
+  c.bodies.back().hydrostatic = true;
+  c.bodies.push_back({Box<2>{Vec<2>(-t, -t), Vec<2>(W + t, 0)}, Kind::wall});
+  c.bodies.push_back({Box<2>{Vec<2>(-t, 0), Vec<2>(0, H)}, Kind::wall});
+  c.bodies.push_back({Box<2>{Vec<2>(W, 0), Vec<2>(W + t, H)}, Kind::wall});
+  return c;
+}
+
+void BM_FlowStep(benchmark::State& state) {
+  const bool peer = state.range(1) != 0;
+  auto solver = std::make_unique<Solver<2>>(make_setup(dam_break(state.range(0), peer)));
+  for (auto _ : state) solver->step();
+  const double n = static_cast<double>(solver->particles().size());
+  state.counters["particles"] = n;
+  state.counters["particle_steps_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["dt"] = solver->dt();
+  state.SetLabel(peer ? "peer-matched (Wendland C2)" : "paper (Gaussian + correction)");
+}
+}  // namespace
+
+BENCHMARK(BM_FlowStep)->Args({11000, 1})->Args({42000, 1})->Args({42000, 0})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: MIT
+// rime.cases: the droplet-on-a-cold-wall case and the paper's studies (Zhang et al. 2022).
+module;
+#include <algorithm>
+#include <cmath>
+#include <string>
+export module rime.cases;
+export import rime.scene;
+export import rime.particles;
+import rime.kernel;
+
+export namespace rime {
+
+enum class WallModel { isothermal, conducting };
+
+struct DropletImpact {
+  double radius = 1.3e-3;           // R_d, m
+  double speed = 2.0;               // impact speed, m/s
+  double droplet_temperature = 20.0;  // C
+  Material wall_material = aluminium();
+  double wall_temperature = -25.0;  // C
+  WallModel wall_model = WallModel::isothermal;
+  double contact_angle_deg = 60.0;  // the paper's Chen case
+  double sigma = 0.072;             // N/m
+  int cells = 20;                   // R_d / dx
+  double wall_width = 12.0;         // in R_d
+  int wall_layers = 0;              // 0: enough for a full kernel support
+  double gap = 1.0;                 // initial gap between droplet and wall, in dx (0: touching)
+  bool heat = true;
+};
+
+// A droplet of radius R_d one spacing above a wall slab whose top face is z = 0, moving down at `speed`.
+template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
+  require(d.radius > 0.0 && std::isfinite(d.radius), "droplet radius", d.radius, "> 0 m");
+  require(d.speed >= 0.0 && d.speed < 50.0, "impact speed", d.speed, "[0, 50) m/s");
+  require(d.cells >= 4 && d.cells <= 400, "cells across the droplet radius (R/dx)", d.cells, "[4, 400]");
+  require(d.droplet_temperature > -273.15, "droplet temperature", d.droplet_temperature, "> -273.15 C");
+  require(d.wall_temperature > -273.15, "wall temperature", d.wall_temperature, "> -273.15 C");
+  require(d.wall_width >= 2.0, "wall width", d.wall_width, ">= 2 droplet radii");
+  require(d.gap >= 0.0 && d.gap <= 100.0, "gap", d.gap, "[0, 100] dx");
+  Case<D> c;
+  c.name = "droplet";
+  c.dx = d.radius / d.cells;
+  c.sigma = d.sigma;
+  c.contact_angle_deg = d.contact_angle_deg;
+  c.model.heat = d.heat;
+  c.materials = {water(), d.wall_material};
+  const int layers = d.wall_layers > 0 ? d.wall_layers : wall_layers(Gaussian<D>{c.model.h_over_dx * c.dx}.support(), c.dx);
+  Body<D> drop{Ball<D>{up<D>() * (d.radius + d.gap * c.dx), d.radius}, Kind::fluid, 0, up<D>() * -d.speed, d.droplet_temperature};
+  Body<D> wall{wall_slab<D>(d.wall_width * d.radius, 0.0, layers, c.dx), Kind::wall, 1, Vec<D>::Zero(), d.wall_temperature,
+               d.wall_model == WallModel::isothermal ? Thermal::held : Thermal::far_layer_held};
+  c.bodies = {drop, wall};
+  c.reference = {Vec<D>::Zero(), d.radius, 0.0, d.speed};
+  c.model.ice.enabled = false;
+  return c;
+}
+
+// Hu et al. (2016) as in the paper: R = 1.3 mm water at 20 C on aluminium at -25 C, v = 1 .. 2 m/s.
+inline DropletImpact hu_case(double speed, int cells = 20) {
+  DropletImpact d;
+  d.radius = 1.3e-3; d.speed = speed; d.cells = cells;
+  d.wall_material = aluminium(); d.wall_temperature = -25.0;
+  return d;
+}
+
+// Chen et al. (2018) as in the paper: R = 1 mm at 20 C, 2.1 m/s, theta = 60 deg, aluminium at -20 C;
+// wall 2e-2 m x 3.125e-4 m with the paper's particle size 6.25e-5 m read as the spacing (R/dx = 16, 5 layers).
+inline DropletImpact chen_case() {
+  DropletImpact d;
+  d.radius = 1e-3; d.speed = 2.1; d.contact_angle_deg = 60.0; d.cells = 16;
+  d.wall_material = aluminium(); d.wall_temperature = -20.0;
+  d.wall_width = 20.0; d.wall_layers = 5;
+  return d;
+}
+
+// The wall-temperature study: Hu droplet on copper at -15, -25 or -35 C.
+inline DropletImpact copper_case(double wall_temperature, double speed = 2.0, int cells = 20) {
+  DropletImpact d = hu_case(speed, cells);
+  d.wall_material = copper();
+  d.wall_temperature = wall_temperature;
+  return d;
+}
+
+// The Weber study: surface tension set from We = rho v^2 D / sigma, solid-liquid difference up to 100 C.
+inline DropletImpact weber_case(double weber, double speed = 2.0, int cells = 20) {
+  require(weber > 0.0 && weber < 1e5, "Weber number", weber, "(0, 1e5)");
+  DropletImpact d = hu_case(speed, cells);
+  d.sigma = water().rho * speed * speed * 2.0 * d.radius / weber;
+  return d;
+}
+
+// Maximum spreading factor D_max/D_0 of a 3-D drop from published correlations (We = rho U^2 D/sigma,
+// Re = rho U D/mu), for comparison with data/beta_max_correlations_3d.csv.
+struct SpreadingCorrelations {
+  double We, Re;
+  // Pasandideh-Fard et al. 1996, advancing contact angle theta_a (degrees)
+  double pasandideh_fard(double theta_deg) const {
+    return std::sqrt((We + 12.0) / (3.0 * (1.0 - std::cos(theta_deg * pi / 180.0)) + 4.0 * We / std::sqrt(Re)));
+  }
+  double clanet() const { return 0.9 * std::pow(We, 0.25); }  // Clanet et al. 2004
+  double roisman() const { return 0.87 * std::pow(Re, 0.2) - 0.40 * std::pow(Re, 0.4) / std::sqrt(We); }  // Roisman 2009
+  double laan() const {  // Laan et al. 2014, P = We Re^(-2/5), A = 1.24
+    const double P = We * std::pow(Re, -0.4);
+    return std::pow(Re, 0.2) * std::sqrt(P) / (1.24 + std::sqrt(P));
+  }
+  double scheller_bousfield() const {  // Scheller & Bousfield 1995, Oh = sqrt(We)/Re
+    return 0.61 * std::pow(Re * Re * std::sqrt(We) / Re, 0.166);
+  }
+};
+
+}  // namespace rime

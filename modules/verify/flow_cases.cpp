@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: MIT
+// Verification cases 4-8 of the fluid model: contact angle, momentum, dam break, penetration, time order.
+module;
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+module rime.verify;
+import rime.cases;
+
+namespace rime {
+
+namespace {
+std::string fmt_num(double v) { std::ostringstream s; s << v; return s.str(); }
+
+// Rows of a CSV whose comment lines start with '#', after its header line.
+std::vector<std::vector<double>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot open reference data " + path);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) { header = false; continue; }
+    std::vector<double> row;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+}  // namespace
+
+Verification verify_contact_angle(const ContactAngleParams& p) {
+  DropletImpact d;
+  d.radius = p.radius; d.speed = 0.0; d.cells = p.cells; d.heat = false; d.contact_angle_deg = p.theta_deg;
+  d.wall_width = 8.0; d.gap = 0.0;  // the disc touches the wall and relaxes to its equilibrium cap
+  Case<2> c = droplet_on_wall<2>(d);
+  c.gravity = 0.0;
+  RunOptions o;
+  o.t_end = p.t_end;
+  o.every = p.t_end / 40.0;
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& s : simulate(c, o))
+    if (s.t >= 0.75 * p.t_end) {
+      const double a = s.obs.spreading * p.radius, H = s.obs.height;
+      sum += 2.0 * std::atan2(H, a) * 180.0 / pi;
+      ++n;
+    }
+  const double measured = sum / n;
+  return {"contact-angle-" + fmt_num(p.theta_deg), "static contact angle from cap height and base, deg", measured,
+          p.theta_deg, std::abs(measured - p.theta_deg), 10.0,
+          "R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) + ", no gravity, mean over the last quarter of " +
+              fmt_num(p.t_end) + " s (error in degrees)"};
+}
+
+// Without surface tension every momentum term is antisymmetric in i, j: momentum is conserved to
+// round-off. CSF (eq. 23) is a body force, not a pair force, so with it the drift is reported.
+Verification verify_momentum(const MomentumParams& p) {
+  Case<2> c;
+  c.name = "momentum";
+  c.dx = p.radius / p.cells;
+  c.gravity = 0.0;
+  c.sigma = p.surface_tension ? 0.072 : 0.0;
+  c.sound_speed = 3.0;
+  c.model.heat = false;
+  c.model.kernel_correction = p.kernel_correction;
+  c.reference.droplet_radius = p.radius;
+  const double U = 0.05;
+  auto rng = std::make_shared<std::mt19937>(3u);
+  c.bodies = {Body<2>{Ball<2>{Vec<2>::Zero(), p.radius}}};
+  c.bodies.front().velocity_field = [rng, U](const Vec<2>&) {
+    std::uniform_real_distribution<double> u(-U, U);
+    return Vec<2>(u(*rng), u(*rng));
+  };
+  RunOptions o;
+  o.t_end = p.t_end;
+  Vec<2> P0 = Vec<2>::Zero();
+  double M = 0.0, drift = 0.0;
+  for (const auto& s : simulate(c, o)) {
+    const auto& Pt = s.solver->particles();
+    Vec<2> P = Vec<2>::Zero();
+    double m = 0.0;
+    for (std::size_t i = 0; i < Pt.size(); ++i) { P += Pt.v[i] * Pt.m[i]; m += Pt.m[i]; }
+    if (s.step == 0) { P0 = P; M = m; }
+    drift = std::max(drift, (P - P0).norm());
+  }
+  const double scale = M * U;
+  const std::string name = std::string("momentum") + (p.surface_tension ? "-csf" : "") + (p.kernel_correction ? "" : "-uncorrected");
+  return {name, "max |P(t) - P(0)| / (M U), free drop, random velocities", drift / scale, 0.0, drift / scale, 1e-10,
+          "R/dx = " + std::to_string(p.cells) + ", U = 0.05 m/s, " + fmt_num(p.t_end) + " s" +
+              (p.surface_tension ? " (CSF is not a pair force: reported, not judged)" : ""),
+          !p.surface_tension};
+}
+
+Verification verify_dambreak(const DamBreakParams& p) {
+  const double a = p.a, dx = a / p.cells;
+  Case<2> c;
+  c.name = "dambreak";
+  c.dx = dx;
+  c.sigma = 0.0;
+  c.model.heat = false;
+  const int L = wall_layers(Gaussian<2>{c.model.h_over_dx * dx}.support(), dx);
+  const double t = L * dx, W = 5.0 * a, Hw = 2.5 * a;
+  c.bodies.push_back({Box<2>{Vec<2>(0.0, 0.0), Vec<2>(a, 2.0 * a)}, Kind::fluid});
+  c.bodies.back().hydrostatic = true;
+  c.bodies.push_back({Box<2>{Vec<2>(-t, -t), Vec<2>(W + t, 0.0)}, Kind::wall});
+  c.bodies.push_back({Box<2>{Vec<2>(-t, 0.0), Vec<2>(0.0, Hw)}, Kind::wall});
+  c.bodies.push_back({Box<2>{Vec<2>(W, 0.0), Vec<2>(W + t, Hw)}, Kind::wall});
+  const double tscale = std::sqrt(2.0 * c.gravity / a);
+  const auto rows = read_csv(p.data_dir + "/dambreak_front_martin_moyce_1952.csv");
+  RunOptions o;
+  o.t_end = p.T_end / tscale;
+  o.every = 0.02 / tscale;
+  std::vector<double> T, Z;
+  for (const auto& s : simulate(c, o)) {
+    double front = 0.0;
+    for (std::size_t i = 0; i < s.x.size(); ++i) if (s.kind[i] == Kind::fluid) front = std::max(front, s.x[i][0]);
+    T.push_back(s.t * tscale);
+    Z.push_back((front + 0.5 * dx) / a);
+  }
+  double worst = 0.0, worst_T = 0.0;
+  for (const auto& r : rows) {
+    if (r[1] > p.T_end) continue;
+    const auto it = std::lower_bound(T.begin(), T.end(), r[1]);
+    if (it == T.begin() || it == T.end()) continue;
+    const std::size_t k = static_cast<std::size_t>(it - T.begin());
+    const double z = Z[k - 1] + (Z[k] - Z[k - 1]) * (r[1] - T[k - 1]) / (T[k] - T[k - 1]);
+    const double err = std::abs(z - r[2]) / r[2];
+    if (err > worst) { worst = err; worst_T = r[1]; }
+  }
+  return {"dambreak", "surge front Z = x/a, worst relative error for T <= " + fmt_num(p.T_end), worst, 0.0, worst, 0.10,
+          "a/dx = " + std::to_string(p.cells) + ", Martin & Moyce 1952 (both column sizes), worst at T = " + fmt_num(worst_T)};
+}
+
+Verification verify_no_penetration(const PenetrationParams& p) {
+  DropletImpact d;
+  d.radius = p.radius; d.speed = p.speed; d.cells = p.cells; d.heat = false;
+  Case<2> c = droplet_on_wall<2>(d);
+  RunOptions o;
+  o.t_end = p.t_end;
+  double lowest = 1.0;
+  for (const auto& s : simulate(c, o))
+    for (std::size_t i = 0; i < s.x.size(); ++i)
+      if (s.kind[i] == Kind::fluid) lowest = std::min(lowest, s.x[i][1]);
+  const double top_layer = -0.5 * c.dx;
+  return {"no-penetration", "lowest liquid particle above the wall's top layer, in dx", (lowest - top_layer) / c.dx, 0.0,
+          lowest > top_layer ? 0.0 : 1.0, 0.0,
+          fmt_num(p.speed) + " m/s impact, R/dx = " + std::to_string(p.cells) + ", every step to " + fmt_num(p.t_end) + " s"};
+}
+
+Verification verify_time_order(const ConvergenceParams& p) {
+  const double R = p.radius, omega = std::sqrt(6.0 * 0.072 / (1000.0 * R * R * R)), A = 0.05 * omega;
+  auto run = [&](double dt) {
+    Case<2> c;
+    c.name = "time-order";
+    c.dx = R / p.cells;
+    c.gravity = 0.0;
+    c.model.heat = false;
+    c.model.dt_fixed = dt;
+    c.bodies = {Body<2>{Ball<2>{Vec<2>::Zero(), R}}};
+    c.bodies.front().velocity_field = [A](const Vec<2>& x) { return Vec<2>(A * x[0], -A * x[1]); };
+    RunOptions o;
+    o.t_end = p.t_end;
+    o.every = p.t_end;
+    std::vector<Vec<2>> x;
+    for (const auto& s : simulate(c, o)) x.assign(s.x.begin(), s.x.end());
+    return x;
+  };
+  const double dt0 = p.t_end / 20.0;
+  const auto ref = run(dt0 / 8.0);
+  double e[3];
+  for (int k = 0; k < 3; ++k) {
+    const auto x = run(dt0 / std::pow(2.0, k));
+    double worst = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, (x[i] - ref[i]).norm());
+    e[k] = worst;
+  }
+  const double order = std::log2(e[0] / e[1]);
+  const double order2 = std::log2(e[1] / e[2]);
+  const double measured = std::min(order, order2);
+  return {"time-order", "observed order of the predictor-corrector in dt", measured, 2.0, std::max(0.0, 2.0 - measured), 0.2,
+          "oscillating drop, R/dx = " + std::to_string(p.cells) + ", dt = " + fmt_num(dt0) + ", /2, /4 against /8; errors " +
+              fmt_num(e[0]) + ", " + fmt_num(e[1]) + ", " + fmt_num(e[2]) + " m"};
+}
+
+}  // namespace rime

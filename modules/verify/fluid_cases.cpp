@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: MIT
+// Verification cases 1-4 of the fluid model: hydrostatic tank, Laplace law, drop oscillation, contact angle.
+module;
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+module rime.verify;
+
+namespace rime {
+
+namespace {
+Case<2> quiet_case(const std::string& name, double dx) {
+  Case<2> c;
+  c.name = name;
+  c.dx = dx;
+  c.model.heat = false;
+  return c;
+}
+
+// An open tank: bottom and two side walls around a liquid block [0, W] x [0, H].
+void add_tank(Case<2>& c, double W, double wall_height) {
+  const double dx = c.dx;
+  const int L = wall_layers(Gaussian<2>{c.model.h_over_dx * dx}.support(), dx);
+  const double t = L * dx;
+  c.bodies.push_back({Box<2>{Vec<2>(-t, -t), Vec<2>(W + t, 0.0)}, Kind::wall});
+  c.bodies.push_back({Box<2>{Vec<2>(-t, 0.0), Vec<2>(0.0, wall_height)}, Kind::wall});
+  c.bodies.push_back({Box<2>{Vec<2>(W, 0.0), Vec<2>(W + t, wall_height)}, Kind::wall});
+}
+
+Case<2> free_drop(const std::string& name, double R, int cells) {
+  Case<2> c = quiet_case(name, R / cells);
+  c.gravity = 0.0;
+  c.bodies = {Body<2>{Ball<2>{Vec<2>::Zero(), R}}};
+  c.reference.droplet_radius = R;
+  return c;
+}
+
+double mean_inner_pressure(const Snapshot<2>& s, double R) {
+  double sum = 0.0;
+  int n = 0;
+  Vec<2> centre = Vec<2>::Zero();
+  int nf = 0;
+  for (std::size_t i = 0; i < s.x.size(); ++i) if (s.kind[i] == Kind::fluid) { centre += s.x[i]; ++nf; }
+  centre /= std::max(nf, 1);
+  for (std::size_t i = 0; i < s.x.size(); ++i)
+    if (s.kind[i] == Kind::fluid && (s.x[i] - centre).norm() < 0.5 * R) { sum += s.p[i]; ++n; }
+  return n ? sum / n : 0.0;
+}
+}  // namespace
+
+std::vector<Verification> verify_hydrostatic(const HydrostaticParams& p) {
+  const double H = p.height, dx = H / p.cells;
+  Case<2> c = quiet_case("hydrostatic", dx);
+  c.sigma = 0.0;
+  c.bodies.push_back({Box<2>{Vec<2>(0.0, 0.0), Vec<2>(H, H)}, Kind::fluid});
+  c.bodies.back().hydrostatic = true;
+  add_tank(c, H, 1.25 * H);
+  const double c0 = default_sound_speed(c);
+  RunOptions o;
+  o.t_end = p.crossings * H / c0;
+  o.every = o.t_end / 50.0;
+  double vmax_late = 0.0, p_bottom = 0.0;
+  for (const auto& s : simulate(c, o)) {
+    if (s.t < 0.5 * o.t_end) continue;
+    double vmax = 0.0, psum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (s.kind[i] != Kind::fluid) continue;
+      vmax = std::max(vmax, s.v[i].norm());
+      if (s.x[i][1] < dx && std::abs(s.x[i][0] - 0.5 * H) < 0.25 * H) { psum += s.p[i]; ++n; }
+    }
+    vmax_late = std::max(vmax_late, vmax);
+    p_bottom = psum / n;
+  }
+  const double rho = c.materials[0].rho, g = c.gravity;
+  const double expected_p = rho * g * (H - 0.5 * dx);  // the bottom layer sits dx/2 above the floor
+  const std::string note = "H = " + std::to_string(H) + " m, H/dx = " + std::to_string(p.cells) + ", " +
+                           std::to_string(p.crossings) + " acoustic crossings, c = " + std::to_string(c0) + " m/s";
+  Verification still{"hydrostatic-rest", "max |v| / sqrt(g H) over the second half", vmax_late / std::sqrt(g * H), 0.0,
+                     vmax_late / std::sqrt(g * H), 0.01, note};
+  Verification bottom{"hydrostatic-pressure", "bottom-layer pressure, Pa", p_bottom, expected_p,
+                      std::abs(p_bottom - expected_p) / expected_p, 0.02, note};
+  return {still, bottom};
+}
+
+Verification verify_laplace(const LaplaceParams& p) {
+  Case<2> c = free_drop("laplace", p.radius, p.cells);
+  // the drop starts at zero pressure and rings acoustically; the mean over the last two thirds of the run
+  const double t_cap = std::sqrt(c.materials[0].rho * std::pow(p.radius, 3) / c.sigma);
+  RunOptions o;
+  o.t_end = p.capillary_times * t_cap;
+  o.every = o.t_end / 60.0;
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& s : simulate(c, o))
+    if (s.t > o.t_end / 3.0) { sum += mean_inner_pressure(s, p.radius); ++n; }
+  const double measured = sum / n, expected = c.sigma / p.radius;
+  return {"laplace-R" + std::to_string(p.radius * 1e3).substr(0, 3) + "mm", "inside pressure - outside, Pa", measured, expected,
+          std::abs(measured - expected) / expected, 0.05,
+          "R/dx = " + std::to_string(p.cells) + ", " + std::to_string(p.capillary_times) +
+              " capillary times sqrt(rho R^3/sigma), mean over the last two thirds"};
+}
+
+// The mode is started from the circle with its velocity field v = eps omega (x, -y), so that
+// r(t) = R (1 + eps sin(omega t) cos 2 theta); the period is read off the zero crossings of Ixx - Iyy.
+Verification verify_oscillation(const OscillationParams& p) {
+  Case<2> c = free_drop("oscillation", p.radius, p.cells);
+  const double R = p.radius, rho = c.materials[0].rho;
+  const double omega = std::sqrt(6.0 * c.sigma / (rho * R * R * R));
+  const double period = 2.0 * pi / omega;
+  const double A = p.eps * omega;
+  c.bodies.front().velocity_field = [A](const Vec<2>& x) { return Vec<2>(A * x[0], -A * x[1]); };
+  RunOptions o;
+  o.t_end = p.periods * period;
+  o.every = period / 200.0;
+  std::vector<double> crossings;
+  double t_prev = 0.0, d_prev = 0.0;
+  for (const auto& s : simulate(c, o)) {
+    double d = 0.0;
+    for (std::size_t i = 0; i < s.x.size(); ++i) d += s.x[i][0] * s.x[i][0] - s.x[i][1] * s.x[i][1];
+    if (s.t > 0.1 * period && d_prev * d < 0.0) crossings.push_back(t_prev + (s.t - t_prev) * d_prev / (d_prev - d));
+    t_prev = s.t;
+    d_prev = d;
+  }
+  const double measured = crossings.size() >= 2 ? 2.0 * (crossings[1] - crossings[0]) : 0.0;
+  return {"oscillation", "mode-2 period, s", measured, period, std::abs(measured - period) / period, 0.05,
+          "R = " + std::to_string(R) + " m, R/dx = " + std::to_string(p.cells) + ", eps = " + std::to_string(p.eps) +
+              ", " + std::to_string(crossings.size()) + " zero crossings of Ixx - Iyy"};
+}
+
+}  // namespace rime

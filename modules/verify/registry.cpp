@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+// The verification cases by name, with resolutions that run in seconds (scale > 1 refines them).
+module;
+#include <cmath>
+#include <string>
+#include <vector>
+module rime.verify;
+
+namespace rime {
+
+std::vector<std::string> verification_names() {
+  return {"hydrostatic", "laplace", "oscillation", "contact-angle", "momentum", "dambreak", "no-penetration",
+          "time-order", "contact-temperature", "slab", "stefan1", "stefan2", "energy", "latent-plateau"};
+}
+
+std::vector<Verification> run_verification(const std::string& name, double scale, const std::string& data_dir) {
+  auto cells = [scale](int n) { return static_cast<int>(std::lround(n * scale)); };
+  if (name == "hydrostatic") return verify_hydrostatic({.cells = cells(20)});
+  if (name == "laplace") return {verify_laplace({.radius = 1e-3, .cells = cells(20)}), verify_laplace({.radius = 1.3e-3, .cells = cells(20)})};
+  if (name == "oscillation") return {verify_oscillation({.cells = cells(30)})};
+  if (name == "contact-angle")
+    return {verify_contact_angle({.cells = cells(12), .theta_deg = 60.0}), verify_contact_angle({.cells = cells(12), .theta_deg = 90.0}),
+            verify_contact_angle({.cells = cells(12), .theta_deg = 120.0})};
+  if (name == "momentum")
+    return {verify_momentum({.cells = cells(15)}), verify_momentum({.cells = cells(15), .surface_tension = true}),
+            verify_momentum({.cells = cells(15), .kernel_correction = false, .surface_tension = true})};
+  if (name == "dambreak") return {verify_dambreak({.cells = cells(20), .data_dir = data_dir})};
+  if (name == "no-penetration") return {verify_no_penetration({.cells = cells(10)})};
+  if (name == "time-order") return {verify_time_order({.cells = cells(10)})};
+  if (name == "contact-temperature")
+    return {verify_contact_temperature({.metal = "aluminium", .cells = cells(5)}), verify_contact_temperature({.metal = "copper", .cells = cells(5)}),
+            verify_contact_temperature({.metal = "aluminium", .harmonic = false, .cells = cells(5)})};
+  if (name == "slab") return {verify_slab({.cells = cells(40)})};
+  if (name == "stefan1") return {verify_stefan({.T_wall = -20.0, .T_initial = 0.0, .cells = cells(60)})};
+  if (name == "stefan2") return {verify_stefan({.T_wall = -20.0, .T_initial = 20.0, .cells = cells(80)})};
+  if (name == "energy") return verify_energy(cells(16));
+  if (name == "latent-plateau") return {verify_latent_plateau(cells(20))};
+  throw InputError("unknown verification case '" + name + "'");
+}
+
+}  // namespace rime

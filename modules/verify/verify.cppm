@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+// rime.verify: the verification cases of the fluid and thermal models (2-D), each a function that
+// takes its parameters and returns what it measured against what theory or experiment expects.
+module;
+#include <cmath>
+#include <string>
+#include <vector>
+export module rime.verify;
+export import rime.stepper;
+import rime.particles;
+import rime.kernel;
+import rime.geometry;
+import rime.thermal;
+import rime.scene;
+
+export namespace rime {
+
+struct Verification {
+  std::string name;
+  std::string quantity;     // what was measured, with its unit
+  double measured = 0.0;
+  double expected = 0.0;
+  double error = 0.0;       // as the tolerance is stated (relative, or absolute where noted)
+  double tolerance = 0.0;
+  std::string note;         // resolution, run length, anything else needed to reproduce it
+  bool judged = true;       // false: a comparison that is reported, not a pass/fail criterion
+  bool passed() const { return !judged || (std::isfinite(error) && error <= tolerance); }
+};
+
+// 1. A water column at rest stays at rest; its bottom pressure is rho g H.
+struct HydrostaticParams { double height = 0.02; int cells = 20; double crossings = 20.0; };
+std::vector<Verification> verify_hydrostatic(const HydrostaticParams& = {});
+
+// 2. 2-D Laplace law: a circular drop settles to an inside pressure sigma / R.
+struct LaplaceParams { double radius = 1e-3; int cells = 20; double capillary_times = 4.0; };
+Verification verify_laplace(const LaplaceParams& = {});
+
+// 3. Mode-2 oscillation of a 2-D drop, r = R (1 + eps cos 2 theta): period 2 pi / omega, omega^2 = 6 sigma/(rho R^3).
+struct OscillationParams { double radius = 1e-3; int cells = 20; double eps = 0.05; double periods = 1.25; };
+Verification verify_oscillation(const OscillationParams& = {});
+
+// 4. A drop on the wall without gravity settles to the requested static contact angle.
+struct ContactAngleParams { double radius = 1e-3; int cells = 12; double theta_deg = 90.0; double t_end = 15e-3; };
+Verification verify_contact_angle(const ContactAngleParams& = {});
+
+// 5. Linear momentum of a free drop with surface tension and a random velocity field.
+struct MomentumParams { double radius = 1e-3; int cells = 15; double t_end = 2e-3; bool kernel_correction = true; bool surface_tension = false; };
+Verification verify_momentum(const MomentumParams& = {});
+
+// 6. Dam break (a x 2a column): surge front against Martin & Moyce (1952) up to T = t sqrt(2g/a) = 3.
+struct DamBreakParams { double a = 0.1; int cells = 20; double T_end = 3.0; std::string data_dir = "data"; };
+Verification verify_dambreak(const DamBreakParams& = {});
+
+// 7. In a 2 m/s impact no liquid particle gets below the wall's top layer.
+struct PenetrationParams { double radius = 1.3e-3; int cells = 10; double speed = 2.0; double t_end = 1.5e-3; };
+Verification verify_no_penetration(const PenetrationParams& = {});
+
+// 8. Second-order time integration: the oscillating drop at dt, dt/2, dt/4 against dt/8.
+struct ConvergenceParams { double radius = 1e-3; int cells = 10; double t_end = 2e-4; };
+Verification verify_time_order(const ConvergenceParams& = {});
+
+// Thermal 1. Semi-infinite water against a semi-infinite metal: interface temperature (e1 T1 + e2 T2)/(e1 + e2).
+struct ContactTemperatureParams { std::string metal = "aluminium"; bool harmonic = true; int cells = 40; double t_end = 2e-3; };
+Verification verify_contact_temperature(const ContactTemperatureParams& = {});
+
+// Thermal 2. 1-D transient conduction in a slab (semi-infinite ice face held cold): the erf profile.
+struct SlabParams { int cells = 40; double t_end = 0.5; };
+Verification verify_slab(const SlabParams& = {});
+
+// Thermal 3/4. Stefan problem: one-phase (liquid at T_m) or two-phase (liquid at T_i > T_m).
+struct StefanParams { double T_wall = -20.0; double T_initial = 0.0; int cells = 40; double t_end = 2.0; };
+Verification verify_stefan(const StefanParams& = {});
+
+// Thermal 5. Energy: conserved to round-off in an insulated box with phase change; with an
+// isothermal wall the energy change equals the heat that crossed it.
+std::vector<Verification> verify_energy(int cells = 16);
+
+// Thermal 6. A freezing particle stays inside the mushy range while its liquid fraction goes 1 -> 0.
+Verification verify_latent_plateau(int cells = 20);
+
+// Every case by name, at the CI resolution, for `rime verify`.
+std::vector<std::string> verification_names();
+std::vector<Verification> run_verification(const std::string& name, double resolution_scale = 1.0,
+                                           const std::string& data_dir = "data");
+
+}  // namespace rime

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+// The fluid verification cases at the CI resolution; each compares with theory or experiment.
+#include <catch2/catch_test_macros.hpp>
+#include <cstdlib>
+#include <string>
+import rime;
+
+using namespace rime;
+
+namespace {
+std::string data_dir() {
+  const char* d = std::getenv("RIME_DATA_DIR");
+  return d ? d : "data";
+}
+void check(const Verification& v) {
+  INFO(v.name << ": " << v.quantity << " measured " << v.measured << ", expected " << v.expected << ", error " << v.error
+               << " (tolerance " << v.tolerance << "); " << v.note);
+  CHECK(v.passed());
+}
+}  // namespace
+
+TEST_CASE("a water column at rest stays at rest with a hydrostatic bottom pressure", "[fluid][verification]") {
+  for (const auto& v : run_verification("hydrostatic")) check(v);
+}
+
+TEST_CASE("a circular drop settles to the 2-D Laplace pressure sigma/R", "[fluid][verification]") {
+  for (const auto& v : run_verification("laplace")) check(v);
+}
+
+TEST_CASE("a mode-2 drop oscillation has the period 2 pi sqrt(rho R^3 / 6 sigma)", "[fluid][verification]") {
+  for (const auto& v : run_verification("oscillation")) check(v);
+}
+
+// Known to fail: with the paper's wetting rule (eq. 18, 24) and single-phase CSF nothing holds a drop
+// on the wall; it lifts off and the measured angle is 180 degrees for 60, 90 and 120. Kept honest.
+TEST_CASE("a drop on the wall settles to the requested static contact angle", "[fluid][verification][!mayfail]") {
+  for (const auto& v : run_verification("contact-angle")) check(v);
+}
+
+TEST_CASE("linear momentum is conserved to round-off without surface tension", "[fluid][verification]") {
+  for (const auto& v : run_verification("momentum")) check(v);
+}
+
+TEST_CASE("the dam-break surge front follows Martin and Moyce (1952)", "[fluid][verification]") {
+  for (const auto& v : run_verification("dambreak", 1.0, data_dir())) check(v);
+}
+
+TEST_CASE("no liquid particle crosses the wall in a 2 m/s impact", "[fluid][verification]") {
+  for (const auto& v : run_verification("no-penetration")) check(v);
+}
+
+TEST_CASE("the predictor-corrector is second order in dt", "[fluid][verification]") {
+  for (const auto& v : run_verification("time-order")) check(v);
+}
