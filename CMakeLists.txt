@@ -35,3 +35,20 @@ if(RIME_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# Installed as a CMake package: find_package(rime) then `import rime;` (see tests/consumer).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS rime_abi rime EXPORT rimeTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  FILE_SET CXX_MODULES DESTINATION ${CMAKE_INSTALL_LIBDIR}/rime/modules)
+install(EXPORT rimeTargets NAMESPACE rime:: FILE rimeTargets.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rime
+  CXX_MODULES_DIRECTORY cxx-modules)
+configure_package_config_file(cmake/rimeConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rimeConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rime)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rimeConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rimeConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/rimeConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rime)
+if(RIME_BUILD_APPS)
+  install(TARGETS rime_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

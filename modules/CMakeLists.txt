@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 add_library(rime STATIC)
 add_library(rime::rime ALIAS rime)
+set_target_properties(rime PROPERTIES EXPORT_NAME rime)
 target_sources(rime
   PUBLIC FILE_SET CXX_MODULES BASE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} FILES
     math/math.cppm

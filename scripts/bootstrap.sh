@@ -47,7 +47,7 @@ install_missing
 case "$what" in
   install) ;;
   test) cmake --workflow --preset default --fresh ;;
-  demo) cmake --preset default && cmake --build --preset default --target rime &&
-        ./build/default/apps/rime sweep --case hu --vary velocity=1,1.4,1.7,2 --resolution 8 --t-end 3e-3 --out demo-out ;;
+  demo) cmake --preset default && cmake --build --preset default --target rime_app &&
+        ./build/default/apps/rime sweep --case hu --vary velocity=1,1.4,1.7,2 --resolution 8 --t-end 60 --out demo-out ;;
   *) echo "usage: $0 [install|test|demo]" >&2; exit 2 ;;
 esac

@@ -15,3 +15,9 @@ if(acceptance_sources)
   target_compile_definitions(rime_acceptance PRIVATE RIME_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   catch_discover_tests(rime_acceptance ADD_TAGS_AS_LABELS WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
+
+# Install into a scratch prefix, build tests/consumer against it with find_package(rime), run it.
+add_test(NAME consumer_of_installed_package
+  COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(consumer_of_installed_package PROPERTIES LABELS "install" TIMEOUT 600)

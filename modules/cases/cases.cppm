@@ -23,7 +23,7 @@ struct DropletImpact {
   double contact_angle_deg = 60.0;  // the paper's Chen case
   double sigma = 0.072;             // N/m
   int cells = 20;                   // R_d / dx
-  double wall_width = 12.0;         // in R_d
+  double wall_width = 20.0;         // in R_d (2-D drops spread past 6 R_d at 2 m/s)
   int wall_layers = 0;              // 0: enough for a full kernel support
   double gap = 1.0;                 // initial gap between droplet and wall, in dx (0: touching)
   bool heat = true;

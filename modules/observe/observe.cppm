@@ -3,7 +3,9 @@
 module;
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
 export module rime.observe;
 export import rime.particles;
 export import rime.scene;
@@ -20,13 +22,16 @@ struct Observables {
   double kinetic_energy = 0.0;    // J (J/m in 2-D)
   double internal_energy = 0.0;   // sum m_th e over particles whose temperature evolves, J
   double heat_to_wall = 0.0;      // heat taken in by temperature-held particles, J
+  double detached_fraction = 0.0; // droplet mass splashed off, not connected to the wall (heat stage)
 };
 
 inline bool in_droplet(Kind k) { return k != Kind::wall; }
 
 // A droplet particle is in the contact layer when its centre is within one spacing of the wall top
 // (the first lattice layer sits at dx/2). Widths count the particle's own half spacing.
-template <int D> Observables observe(const Particles<D>& P, const Reference<D>& ref, double dx) {
+// `detached` (optional): droplet particles that splashed off; they are left out of the frozen fraction.
+template <int D>
+Observables observe(const Particles<D>& P, const Reference<D>& ref, double dx, const std::vector<std::uint8_t>* detached = nullptr) {
   Observables o;
   const double R = ref.droplet_radius > 0.0 ? ref.droplet_radius : 1.0;
   double top = -std::numeric_limits<double>::max(), mass = 0.0, frozen = 0.0, Tsum = 0.0;
@@ -40,6 +45,7 @@ template <int D> Observables observe(const Particles<D>& P, const Reference<D>& 
     extent = std::max(extent, lateral);
     top = std::max(top, z + 0.5 * dx);
     if (z < dx) { wetted = std::max(wetted, lateral); Tsum += P.T[i]; ++layer; }
+    if (detached && (*detached)[i]) { o.detached_fraction += P.m[i]; continue; }
     mass += P.m[i];
     frozen += P.m[i] * (1.0 - P.phi[i]);
     if (P.kind[i] == Kind::fluid) o.kinetic_energy += 0.5 * P.m[i] * P.v[i].squaredNorm();
@@ -48,6 +54,7 @@ template <int D> Observables observe(const Particles<D>& P, const Reference<D>& 
   o.extent = extent / R;
   o.height = top;
   o.frozen_fraction = mass > 0.0 ? frozen / mass : 0.0;
+  o.detached_fraction = mass + o.detached_fraction > 0.0 ? o.detached_fraction / (mass + o.detached_fraction) : 0.0;
   if (layer) o.bottom_temperature = Tsum / static_cast<double>(layer);
   return o;
 }

@@ -7,6 +7,7 @@ module;
 #include <limits>
 #include <span>
 #include <string>
+#include <vector>
 module rime.stepper;
 
 namespace rime {
@@ -39,6 +40,23 @@ void check_health(const Solver<D>& s, double dt_first, double dt_collapse, const
                            std::to_string(dt_first) + " s) at step " + std::to_string(s.steps()));
 }
 
+// Droplet particles not connected through kernel neighbours to a wall particle: splashed-off fragments.
+template <int D> std::vector<std::uint8_t> detached_particles(const Solver<D>& s) {
+  const auto& P = s.particles();
+  const auto& pl = s.pairs();
+  std::vector<std::uint8_t> reached(P.size(), 0);
+  std::vector<std::size_t> queue;
+  for (std::size_t i = 0; i < P.size(); ++i) if (P.kind[i] == Kind::wall) { reached[i] = 1; queue.push_back(i); }
+  while (!queue.empty()) {
+    const std::size_t i = queue.back();
+    queue.pop_back();
+    for (auto k = pl.start[i]; k < pl.start[i] + pl.count[i]; ++k)
+      if (!reached[pl.j[k]]) { reached[pl.j[k]] = 1; queue.push_back(pl.j[k]); }
+  }
+  for (auto& r : reached) r = !r;
+  return reached;
+}
+
 template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o) {
   require(o.t_end > 0.0 && std::isfinite(o.t_end), "t_end", o.t_end, "> 0 s");
   require(o.every >= 0.0, "every", o.every, ">= 0 s");
@@ -54,10 +72,11 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o) {
   Stage stage = Stage::flow;
   double ke_peak = 0.0, icing_time = std::numeric_limits<double>::quiet_NaN(), dt_first = 0.0;
   const bool heat_stage = o.heat_stage && c.model.heat;
+  std::vector<std::uint8_t> detached;  // set when the heat stage starts
   auto fill = [&] {
     snap.t = solver.time(); snap.dt = solver.dt(); snap.step = solver.steps(); snap.stage = stage;
     snap.x = P.x; snap.v = P.v; snap.rho = P.rho; snap.p = P.p; snap.T = P.T; snap.phi = P.phi; snap.kind = P.kind;
-    snap.obs = observe(P, c.reference, c.dx);
+    snap.obs = observe(P, c.reference, c.dx, detached.empty() ? nullptr : &detached);
     snap.obs.heat_to_wall = solver.heat_to_held();
     snap.obs.icing_time = icing_time;
     snap.solver = &solver;
@@ -70,12 +89,16 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o) {
   while (solver.time() < o.t_end && solver.steps() < o.max_steps) {
     if (stage == Stage::flow && heat_stage &&
         ((solver.time() >= o.settle_after && obs.kinetic_energy <= o.settle_fraction * ke_peak) ||
-         solver.time() >= o.flow_until))
+         solver.time() >= o.flow_until)) {
       stage = Stage::heat;
+      bool any_wall = false;
+      for (auto k : P.kind) any_wall = any_wall || k == Kind::wall;
+      if (any_wall) detached = detached_particles(solver);
+    }
     if (stage == Stage::flow) solver.step(); else solver.step_heat_only();
     if (dt_first == 0.0) dt_first = solver.dt();
     check_health(solver, stage == Stage::flow ? dt_first : 0.0, o.dt_collapse, lo, hi);
-    obs = observe(P, c.reference, c.dx);
+    obs = observe(P, c.reference, c.dx, detached.empty() ? nullptr : &detached);
     ke_peak = std::max(ke_peak, obs.kinetic_energy);
     if (std::isnan(icing_time) && obs.frozen_fraction >= o.icing_threshold) icing_time = solver.time();
     const bool stop = obs.frozen_fraction >= o.stop_frozen_fraction;
