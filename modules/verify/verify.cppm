@@ -25,6 +25,10 @@ struct Verification {
   std::string note;         // resolution, run length, anything else needed to reproduce it
   bool judged = true;       // false: a comparison that is reported, not a pass/fail criterion
   bool passed() const { return !judged || (std::isfinite(error) && error <= tolerance); }
+  std::string describe() const {
+    return name + ": " + quantity + " measured " + std::to_string(measured) + ", expected " + std::to_string(expected) +
+           ", error " + std::to_string(error) + " (tolerance " + std::to_string(tolerance) + "); " + note;
+  }
 };
 
 // 1. A water column at rest stays at rest; its bottom pressure is rho g H.

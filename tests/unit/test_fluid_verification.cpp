@@ -13,8 +13,7 @@ std::string data_dir() {
   return d ? d : "data";
 }
 void check(const Verification& v) {
-  INFO(v.name << ": " << v.quantity << " measured " << v.measured << ", expected " << v.expected << ", error " << v.error
-               << " (tolerance " << v.tolerance << "); " << v.note);
+  INFO(v.describe());
   CHECK(v.passed());
 }
 }  // namespace

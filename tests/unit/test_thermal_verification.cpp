@@ -8,8 +8,7 @@ using namespace rime;
 
 namespace {
 void check(const Verification& v) {
-  INFO(v.name << ": " << v.quantity << " measured " << v.measured << ", expected " << v.expected << ", error " << v.error
-               << " (tolerance " << v.tolerance << "); " << v.note);
+  INFO(v.describe());
   CHECK(v.passed());
 }
 }  // namespace
