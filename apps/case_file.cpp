@@ -48,7 +48,7 @@ std::string text(const std::string& path, const toml::table& t, const std::strin
 void known_keys(const std::string& path, const toml::table& t, const std::string& section, const std::set<std::string>& keys) {
   for (const auto& [k, v] : t)
     if (!keys.count(std::string(k.str())))
-      throw InputError(where(path, v) + ": unknown key " + section + "." + std::string(k.str()));
+      throw InputError(where(path, v) + ": unknown key " + (section.empty() ? "" : section + ".") + std::string(k.str()));
 }
 }  // namespace
 

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
 // `rime run`: one droplet impact to complete freezing, with progress, HDF5 + XDMF + CSV output and a summary.
 #include "commands.hpp"
+#include "svg_plot.hpp"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <string>
+#include <vector>
 import rime;
 
 namespace rime::app {
@@ -13,6 +16,23 @@ namespace rime::app {
 void apply_case_file(const std::string& path, DropletImpact& d);  // case_file.cpp
 
 namespace {
+// Frozen particles red, liquid blue (mushy in between by liquid fraction), wall grey: the paper's fig. 3.
+template <class S> void cloud_chart(const S& s, const std::string& path, double dx) {
+  std::vector<double> x, y;
+  std::vector<std::string> colour;
+  double reach = 0.0;
+  for (std::size_t i = 0; i < s.x.size(); ++i) if (s.kind[i] != Kind::wall) reach = std::max(reach, std::abs(s.x[i][0]));
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    // the top wall layers under the droplet are enough
+    if (s.kind[i] == Kind::wall && (s.x[i][1] < -2.0 * dx || std::abs(s.x[i][0]) > reach + 3.0 * dx)) continue;
+    x.push_back(s.x[i][0]);
+    y.push_back(s.x[i][1]);
+    const int red = static_cast<int>(std::lround(220 * (1.0 - s.phi[i]))), blue = static_cast<int>(std::lround(220 * s.phi[i]));
+    colour.push_back(s.kind[i] == Kind::wall ? std::string("#999999") : fmt::format("rgb({},40,{})", red, blue));
+  }
+  write_svg_particles(path, fmt::format("t = {:.4g} s: frozen (red) and liquid (blue)", s.t), x, y, colour, 0.5 * dx);
+}
+
 DropletImpact impact_from(const RunArgs& a) {
   DropletImpact d;
   if (a.preset == "hu") d = hu_case(a.velocity, a.resolution);
@@ -41,6 +61,7 @@ RunSummary run_case(const RunArgs& a, const std::string& stem) {
   RunSummary r;
   const auto t0 = std::chrono::steady_clock::now();
   double next_fields = 0.0, next_row = 0.0, next_print = 0.0;
+  bool charted_heat_start = false, charted_half = false;
   for (const auto& s : simulate(c, o)) {
     r.beta_max = std::max(r.beta_max, s.obs.spreading);
     r.extent_max = std::max(r.extent_max, s.obs.extent);
@@ -49,6 +70,15 @@ RunSummary run_case(const RunArgs& a, const std::string& stem) {
     r.final_frozen = s.obs.frozen_fraction;
     r.icing_time = s.obs.icing_time;
     const bool last = s.obs.frozen_fraction >= o.stop_frozen_fraction || s.t >= a.t_end;
+    if (s.stage == Stage::heat && !charted_heat_start) {
+      cloud_chart(s, a.out + "/" + stem + "_cloud_spread.svg", c.dx);
+      charted_heat_start = true;
+    }
+    if (s.obs.frozen_fraction >= 0.5 && !charted_half) {
+      cloud_chart(s, a.out + "/" + stem + "_cloud_half_frozen.svg", c.dx);
+      charted_half = true;
+    }
+    if (last) cloud_chart(s, a.out + "/" + stem + "_cloud_final.svg", c.dx);
     if (s.t >= next_fields || last) {
       writer.write_fields(s);
       next_fields = s.stage == Stage::flow ? s.t + a.every : s.t * 1.5 + a.every;

@@ -75,3 +75,27 @@ void write_svg_plot(const std::string& path, const std::string& title, const std
 }
 
 }  // namespace rime::app
+
+namespace rime::app {
+
+void write_svg_particles(const std::string& path, const std::string& title, const std::vector<double>& x,
+                         const std::vector<double>& y, const std::vector<std::string>& colour, double dot_radius) {
+  double x0 = std::numeric_limits<double>::max(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x0 = std::min(x0, x[i]); x1 = std::max(x1, x[i]); y0 = std::min(y0, y[i]); y1 = std::max(y1, y[i]);
+  }
+  const double W = 1000.0, margin = 20.0, top = 40.0;
+  const double scale = (W - 2 * margin) / std::max(x1 - x0 + 2 * dot_radius, 1e-12);
+  const double H = top + margin + (y1 - y0 + 2 * dot_radius) * scale;
+  std::ofstream o(path);
+  if (!o) throw std::runtime_error("cannot write " + path);
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" font-family=\"sans-serif\">\n"
+    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"" << margin << "\" y=\"26\" font-size=\"16\">"
+    << esc(title) << "</text>\n";
+  for (std::size_t i = 0; i < x.size(); ++i)
+    o << "<circle cx=\"" << margin + (x[i] - x0 + dot_radius) * scale << "\" cy=\"" << top + (y1 - y[i] + dot_radius) * scale
+      << "\" r=\"" << dot_radius * scale << "\" fill=\"" << colour[i] << "\"/>\n";
+  o << "</svg>\n";
+}
+
+}  // namespace rime::app

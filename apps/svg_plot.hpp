@@ -16,3 +16,12 @@ void write_svg_plot(const std::string& path, const std::string& title, const std
                     const std::string& ylabel, const std::vector<Series>& series);
 
 }  // namespace rime::app
+
+namespace rime::app {
+
+// A particle "cloud chart" like the paper's fig. 3: one dot per particle, x/y in metres,
+// colour per particle (CSS colour strings), drawn to scale.
+void write_svg_particles(const std::string& path, const std::string& title, const std::vector<double>& x,
+                         const std::vector<double>& y, const std::vector<std::string>& colour, double dot_radius);
+
+}  // namespace rime::app
