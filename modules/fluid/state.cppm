@@ -29,8 +29,9 @@ template <int D> struct AuxFields {
   std::vector<Vec<D>> n;        // colour gradient (eq. 20)
   std::vector<Vec<D>> nhat;     // unit normal, zero where |n| <= 0.01/h (eq. 21)
   std::vector<double> lambda;   // thermal conductivity, W/(m K)
+  std::vector<Vec<D>> wall_normal;  // unit normal of a nearby wall (pointing out of it), zero far from walls
   void resize(std::size_t N) {
-    L.resize(N, Mat<D>::Identity()); c.resize(N, 1.0); cbar.resize(N, 0.0);
+    L.resize(N, Mat<D>::Identity()); c.resize(N, 1.0); cbar.resize(N, 0.0); wall_normal.resize(N, Vec<D>::Zero());
     n.resize(N, Vec<D>::Zero()); nhat.resize(N, Vec<D>::Zero()); lambda.resize(N, 0.0);
   }
 };

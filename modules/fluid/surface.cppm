@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // rime.fluid:surface: CSF surface tension (eq. 19-23) and wall wettability from the contact angle (eq. 18, 24).
 module;
+#include <algorithm>
 #include <cmath>
 export module rime.fluid:surface;
 import :state;
@@ -16,6 +17,23 @@ inline double wetting_threshold(double theta_deg) { return 0.0026 * theta_deg + 
 template <int D> struct WallWetting {
   double M;
   double colour(double liquid_cover) const { return liquid_cover >= M ? 1.0 : 0.0; }
+};
+
+// The published alternative to eq. 18/24 (Brackbill et al. 1992; Breinlinger et al. 2013): every wall
+// particle counts as liquid in the colour, and the unit normal of a liquid particle next to a wall is
+// turned to meet it at the static contact angle: nhat_out = n_w cos(theta) + t sin(theta), n_w the wall
+// normal (out of the wall) and t the wall tangent pointing away from the liquid.
+template <int D> struct ContactAngleNormal {
+  double theta_rad;
+  // nhat points into the liquid (eq. 20); the returned normal does too.
+  Vec<D> operator()(const Vec<D>& nhat, const Vec<D>& n_w) const {
+    const Vec<D> out = -nhat;
+    Vec<D> t = out - n_w * out.dot(n_w);
+    const double a = t.norm();
+    if (a < 1e-9) return nhat;
+    t /= a;
+    return -(n_w * std::cos(theta_rad) + t * std::sin(theta_rad));
+  }
 };
 
 // eq. 19: smoothed colour cbar_i = sum_j V_j c_j W_ij, the self term V_i c_i W(0) included.
@@ -57,10 +75,15 @@ template <int D> struct SurfaceTension {
     s.kappa += c.P.V(q.j) * (nh[q.j] - nh[q.i]).dot(q.gradWc);
     s.shepard += c.P.V(q.j) * q.W;
   }
+  // Next to a wall, the part of the force that pushes into the wall is taken by the wall's reaction
+  // (without this, contact-line particles at angles below 90 degrees are driven through the wall).
   Vec<D> force(const Context<D>& c, std::size_t i, const RateSum<D>& s) const {
     if (c.aux.nhat[i].isZero()) return Vec<D>::Zero();
     const double kappa = s.kappa / (s.shepard + c.P.V(i) * c.W0);
-    return c.aux.n[i] * (-2.0 * c.k.sigma / c.P.rho[i] * kappa);
+    Vec<D> f = c.aux.n[i] * (-2.0 * c.k.sigma / c.P.rho[i] * kappa);
+    const Vec<D>& n_w = c.aux.wall_normal[i];
+    if (!n_w.isZero()) f -= n_w * std::min(0.0, f.dot(n_w));
+    return f;
   }
 };
 

@@ -2,7 +2,9 @@
 // rime.geometry: droplets, wall slabs and boxes sampled on a square (cubic) lattice of spacing dx.
 module;
 #include <array>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 export module rime.geometry;
@@ -10,11 +12,20 @@ export import rime.math;
 
 export namespace rime {
 
-template <int D> struct Ball { Vec<D> centre; double radius; };  // disc in 2-D, ball in 3-D
+// A disc (2-D) or ball (3-D), optionally cut by the plane x_D = floor: only the part above it.
+template <int D> struct Ball {
+  Vec<D> centre;
+  double radius;
+  double floor = -std::numeric_limits<double>::infinity();
+};
 template <int D> struct Box { Vec<D> lo, hi; };                  // axis-aligned
 
-template <int D> double measure(const Ball<D>& b) {  // area (2-D) or volume (3-D), m^D
-  return D == 2 ? pi * b.radius * b.radius : 4.0 / 3.0 * pi * std::pow(b.radius, 3);
+// Area (2-D) or volume (3-D) of the part above the floor, m^D: a circular segment or a spherical cap.
+template <int D> double measure(const Ball<D>& b) {
+  const double R = b.radius, d = std::clamp(b.centre[D - 1] - b.floor, -R, R);  // centre height above the cut
+  const double k = R - d;                                                      // height of the part below
+  if constexpr (D == 2) return pi * R * R - (R * R * std::acos(d / R) - d * std::sqrt(R * R - d * d));
+  else return 4.0 / 3.0 * pi * R * R * R - pi * k * k * (3.0 * R - k) / 3.0;
 }
 template <int D> double measure(const Box<D>& b) { return (b.hi - b.lo).prod(); }
 
@@ -44,7 +55,7 @@ template <int D> std::vector<Vec<D>> sample(const Ball<D>& b, double dx) {
   const Vec<D> corner = b.centre - Vec<D>::Constant(static_cast<double>(half) * dx);
   detail::for_each_lattice_point<D>(n, dx, [&](const Vec<D>& o) {
     const Vec<D> x = corner + o;
-    if ((x - b.centre).norm() < b.radius) points.push_back(x);
+    if ((x - b.centre).norm() < b.radius && x[D - 1] > b.floor) points.push_back(x);
   });
   return points;
 }

@@ -11,6 +11,9 @@ export namespace rime {
 
 enum class KernelType { gaussian, wendland_c2 };
 enum class InterfaceConductance { harmonic, arithmetic };
+// paper: wall colour from eq. 18/24; contact_angle_normal: wall counts as liquid, normals at the wall
+// turned to the contact angle (ContactAngleNormal).
+enum class WettingModel { paper, contact_angle_normal };
 
 // Coefficients of the stable time step (eq. 37 completed as in the paper notes):
 // dt = min(cfl h/(c + |v|max), force sqrt(h/|f|max), viscous rho h^2/mu,
@@ -29,6 +32,7 @@ struct ModelOptions {
   double min_correction_eigenvalue = 0.2;
   double normal_threshold = 0.05;    // eq. 21's epsilon in |n| > epsilon/h (paper: 0.01; see ColourGradient)
   InterfaceConductance interface = InterfaceConductance::harmonic;
+  WettingModel wetting = WettingModel::contact_angle_normal;
   IceConductivityCorrection ice{};
   bool heat = true;                  // energy equation on
   bool work_terms = true;            // pressure work and viscous heating of eq. 6

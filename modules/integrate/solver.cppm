@@ -143,7 +143,7 @@ template <int D> void Solver<D>::solid_sweep() {
       if (P_.kind[q.j] != Kind::wall) cover += P_.V(q.j) * q.W;
     });
     p[i] = WallPressure<D>::pressure(s);
-    colour[i] = P_.kind[i] == Kind::ice ? 1.0 : wet.colour(cover);
+    colour[i] = P_.kind[i] == Kind::ice || S_.options.wetting == WettingModel::contact_angle_normal ? 1.0 : wet.colour(cover);
   });
   const auto& k = S_.constants;
   for (std::size_t i = 0; i < P_.size(); ++i)
@@ -161,11 +161,15 @@ template <int D> void Solver<D>::colour_sweep() {
   const bool correct = S_.options.kernel_correction, colour = S_.constants.sigma > 0.0;
   for_each_particle(P_.size(), [&](std::size_t i) {
     Mat<D> B = Mat<D>::Zero();
-    double cbar = colour ? SmoothedColour<D>{}.self(c, i) : 0.0;
+    double cbar = colour ? SmoothedColour<D>{}.self(c, i) : 0.0, wall_cover = 0.0;
+    Vec<D> wall_grad = Vec<D>::Zero();
     for_each_pair(pairs_, aux_, i, [&](const Pair<D>& q) {
       B -= q.gradW * q.xij.transpose() * P_.V(q.j);
       if (colour) cbar += SmoothedColour<D>{}(c, q);
+      if (P_.kind[q.j] == Kind::wall) { wall_cover += P_.V(q.j) * q.W; wall_grad -= q.gradW * P_.V(q.j); }
     });
+    // within about 2h of a wall: its outward normal, from the gradient of the wall's Shepard sum
+    aux_.wall_normal[i] = wall_cover > 0.05 && wall_grad.norm() > 0.0 ? Vec<D>(wall_grad / wall_grad.norm()) : Vec<D>::Zero();
     bool fell_back = true;
     aux_.L[i] = correct && P_.kind[i] == Kind::fluid ? correction.inverse(B, fell_back) : Mat<D>::Identity();
     aux_.cbar[i] = cbar;
@@ -176,12 +180,19 @@ template <int D> void Solver<D>::colour_sweep() {
 template <int D> void Solver<D>::normal_sweep() {
   const auto c = context();
   const double h = S_.constants.h;
+  const bool turn = S_.options.wetting == WettingModel::contact_angle_normal;
+  const ContactAngleNormal<D> contact{S_.contact_angle_deg * pi / 180.0};
   for_each_particle(P_.size(), [&](std::size_t i) {
     Vec<D> n = Vec<D>::Zero();
     if (P_.kind[i] == Kind::fluid)
       for_each_pair(pairs_, aux_, i, [&](const Pair<D>& q) { n += ColourGradient<D>{}(c, q); });
+    Vec<D> nhat = ColourGradient<D>::unit(n, h, S_.options.normal_threshold);
+    if (turn && !nhat.isZero() && !aux_.wall_normal[i].isZero()) {
+      nhat = contact(nhat, aux_.wall_normal[i]);
+      n = nhat * n.norm();
+    }
     aux_.n[i] = n;
-    aux_.nhat[i] = ColourGradient<D>::unit(n, h, S_.options.normal_threshold);
+    aux_.nhat[i] = nhat;
   });
 }
 

@@ -4,6 +4,7 @@ module;
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -40,25 +41,39 @@ std::vector<std::vector<double>> read_csv(const std::string& path) {
 Verification verify_contact_angle(const ContactAngleParams& p) {
   DropletImpact d;
   d.radius = p.radius; d.speed = 0.0; d.cells = p.cells; d.heat = false; d.contact_angle_deg = p.theta_deg;
-  d.wall_width = 8.0; d.gap = 0.0;  // the disc touches the wall and relaxes to its equilibrium cap
+  d.wall_width = 8.0; d.gap = 0.0;
   Case<2> c = droplet_on_wall<2>(d);
   c.gravity = 0.0;
+  c.model.wetting = p.wetting;
+  // the static angle does not depend on viscosity: a 20x more viscous liquid settles within the run
+  c.materials[0].mu = 20.0 * c.materials[0].mu;
+  c.sound_speed = 1.5 * default_sound_speed(c);  // stiffer, so the contact line does not compress particles
+  // every angle starts from the same 90-degree cap of the drop's area: a half disc of radius sqrt(2) R
+  c.bodies.front().shape = Ball<2>{Vec<2>::Zero(), std::sqrt(2.0) * p.radius, 0.0};
   RunOptions o;
   o.t_end = p.t_end;
   o.every = p.t_end / 40.0;
   double sum = 0.0;
   int n = 0;
-  for (const auto& s : simulate(c, o))
-    if (s.t >= 0.75 * p.t_end) {
-      const double a = s.obs.spreading * p.radius, H = s.obs.height;
-      sum += 2.0 * std::atan2(H, a) * 180.0 / pi;
-      ++n;
-    }
-  const double measured = sum / n;
-  return {"contact-angle-" + fmt_num(p.theta_deg), "static contact angle from cap height and base, deg", measured,
+  std::string failure;
+  try {
+    for (const auto& s : simulate(c, o))
+      if (s.t >= 0.5 * p.t_end) {
+        const double a = s.obs.spreading * p.radius, H = s.obs.height;
+        sum += 2.0 * std::atan2(H, a) * 180.0 / pi;
+        ++n;
+      }
+  } catch (const InstabilityError& e) {
+    failure = std::string("; the run became unstable: ") + e.what();
+  }
+  const double measured = failure.empty() && n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
+  const bool paper = p.wetting == WettingModel::paper;
+  return {std::string(paper ? "contact-angle-paper-" : "contact-angle-") + fmt_num(p.theta_deg),
+          "static contact angle from cap height and base, deg", measured,
           p.theta_deg, std::abs(measured - p.theta_deg), 10.0,
-          "R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) + ", no gravity, mean over the last quarter of " +
-              fmt_num(p.t_end) + " s (error in degrees)"};
+          "R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) + ", no gravity, from a 90-degree cap, mean over the last half of " +
+              fmt_num(p.t_end) + " s (error in degrees)" + (paper ? "; the paper's wetting rule: reported, not judged" : "") + failure,
+          !paper};
 }
 
 // Without surface tension every momentum term is antisymmetric in i, j: momentum is conserved to

@@ -19,8 +19,9 @@ std::vector<Verification> run_verification(const std::string& name, double scale
   if (name == "laplace") return {verify_laplace({.radius = 1e-3, .cells = cells(20)}), verify_laplace({.radius = 1.3e-3, .cells = cells(20)})};
   if (name == "oscillation") return {verify_oscillation({.cells = cells(30)})};
   if (name == "contact-angle")
-    return {verify_contact_angle({.cells = cells(12), .theta_deg = 60.0}), verify_contact_angle({.cells = cells(12), .theta_deg = 90.0}),
-            verify_contact_angle({.cells = cells(12), .theta_deg = 120.0})};
+    return {verify_contact_angle({.cells = cells(20), .theta_deg = 60.0}), verify_contact_angle({.cells = cells(20), .theta_deg = 90.0}),
+            verify_contact_angle({.cells = cells(20), .theta_deg = 120.0}),
+            verify_contact_angle({.cells = cells(20), .theta_deg = 90.0, .wetting = WettingModel::paper})};
   if (name == "momentum")
     return {verify_momentum({.cells = cells(15)}), verify_momentum({.cells = cells(15), .surface_tension = true}),
             verify_momentum({.cells = cells(15), .kernel_correction = false, .surface_tension = true})};

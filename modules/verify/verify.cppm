@@ -44,7 +44,10 @@ struct OscillationParams { double radius = 1e-3; int cells = 20; double eps = 0.
 Verification verify_oscillation(const OscillationParams& = {});
 
 // 4. A drop on the wall without gravity settles to the requested static contact angle.
-struct ContactAngleParams { double radius = 1e-3; int cells = 12; double theta_deg = 90.0; double t_end = 15e-3; };
+struct ContactAngleParams {
+  double radius = 1e-3; int cells = 20; double theta_deg = 90.0; double t_end = 12e-3;
+  WettingModel wetting = WettingModel::contact_angle_normal;
+};
 Verification verify_contact_angle(const ContactAngleParams& = {});
 
 // 5. Linear momentum of a free drop with surface tension and a random velocity field.

@@ -30,9 +30,9 @@ TEST_CASE("a mode-2 drop oscillation has the period 2 pi sqrt(rho R^3 / 6 sigma)
   for (const auto& v : run_verification("oscillation")) check(v);
 }
 
-// Known to fail: with the paper's wetting rule (eq. 18, 24) and single-phase CSF nothing holds a drop
-// on the wall; it lifts off and the measured angle is 180 degrees for 60, 90 and 120. Kept honest.
-TEST_CASE("a drop on the wall settles to the requested static contact angle", "[fluid][verification][!mayfail]") {
+// The default wetting model (contact-angle normals); the paper's rule is reported alongside, not judged:
+// with it a resting drop lifts off the wall.
+TEST_CASE("a drop on the wall settles to the requested static contact angle", "[fluid][verification]") {
   for (const auto& v : run_verification("contact-angle")) check(v);
 }
 
