@@ -37,7 +37,7 @@ void write_svg_plot(const std::string& path, const std::string& title, const std
   if (y1 - y0 < 1e-12) y1 = y0 + 1.0;
   const double dy = tick_step(y1 - y0), dxt = tick_step(x1 - x0);
   y1 = std::ceil(y1 / dy) * dy;
-  const double W = 720, H = 460, L = 80, R = 220, T = 50, B = 60;
+  const double W = 800, H = 460, L = 80, R = 300, T = 50, B = 60;
   auto X = [&](double x) { return L + (x - x0) / (x1 - x0) * (W - L - R); };
   auto Y = [&](double y) { return H - B - (y - y0) / (y1 - y0) * (H - T - B); };
   std::ofstream o(path);
