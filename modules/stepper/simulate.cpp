@@ -21,7 +21,7 @@ std::string where(long step, double t, std::size_t i, Kind k) {
 }  // namespace
 
 template <int D>
-void check_health(const Solver<D>& s, double dt_first, double dt_collapse, const Vec<D>& lo, const Vec<D>& hi) {
+void check_health(const Solver<D>& s, double dt_first, const RunOptions& o, const Vec<D>& lo, const Vec<D>& hi) {
   const auto& P = s.particles();
   const double rho0 = s.setup().constants.rho0;
   for (std::size_t i = 0; i < P.size(); ++i) {
@@ -31,11 +31,12 @@ void check_health(const Solver<D>& s, double dt_first, double dt_collapse, const
     if (!std::isfinite(P.rho[i])) fail("non-finite density rho");
     if (!std::isfinite(P.e[i])) fail("non-finite enthalpy e");
     if (P.kind[i] != Kind::fluid) continue;
-    if (P.rho[i] < 0.8 * rho0 || P.rho[i] > 1.2 * rho0)
-      fail("density rho = " + std::to_string(P.rho[i]) + " kg/m^3 outside [0.8, 1.2] rho_0 (sound speed too low or dt too large?)");
+    if (std::abs(P.rho[i] - rho0) > o.density_band * rho0)
+      fail("density rho = " + std::to_string(P.rho[i]) + " kg/m^3 outside (1 +/- " + std::to_string(o.density_band) +
+           ") rho_0 (sound speed too low or dt too large?)");
     if ((P.x[i].array() < lo.array()).any() || (P.x[i].array() > hi.array()).any()) fail("particle left the domain");
   }
-  if (s.dt() < dt_collapse * dt_first)
+  if (s.dt() < o.dt_collapse * dt_first)
     throw InstabilityError("time step collapsed to " + std::to_string(s.dt()) + " s (first step " +
                            std::to_string(dt_first) + " s) at step " + std::to_string(s.steps()));
 }
@@ -97,7 +98,7 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o) {
     }
     if (stage == Stage::flow) solver.step(); else solver.step_heat_only();
     if (dt_first == 0.0) dt_first = solver.dt();
-    check_health(solver, stage == Stage::flow ? dt_first : 0.0, o.dt_collapse, lo, hi);
+    check_health(solver, stage == Stage::flow ? dt_first : 0.0, o, lo, hi);
     obs = observe(P, c.reference, c.dx, detached.empty() ? nullptr : &detached);
     ke_peak = std::max(ke_peak, obs.kinetic_energy);
     if (std::isnan(icing_time) && obs.frozen_fraction >= o.icing_threshold) icing_time = solver.time();
@@ -115,7 +116,7 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o) {
 
 template Generator<Snapshot<2>> simulate<2>(Case<2>, RunOptions);
 template Generator<Snapshot<3>> simulate<3>(Case<3>, RunOptions);
-template void check_health<2>(const Solver<2>&, double, double, const Vec<2>&, const Vec<2>&);
-template void check_health<3>(const Solver<3>&, double, double, const Vec<3>&, const Vec<3>&);
+template void check_health<2>(const Solver<2>&, double, const RunOptions&, const Vec<2>&, const Vec<2>&);
+template void check_health<3>(const Solver<3>&, double, const RunOptions&, const Vec<3>&, const Vec<3>&);
 
 }  // namespace rime

@@ -29,6 +29,10 @@ struct RunOptions {
   double settle_after = 0.0;           // s
   double flow_until = 1e300;           // s: the heat stage starts by this time even if still moving
   double dt_collapse = 1e-3;           // instability: dt below this fraction of the first dt
+  // instability: liquid density outside (1 -/+ band) rho_0. A stable 2 m/s impact at R/dx = 40 passes
+  // 1.2 rho_0 for a few steps at first contact (water hammer: rho c U is 0.1 rho_0 c^2 with c = 10 U,
+  // sharper at finer resolution); runs that blow up pass 1.5 rho_0 within a few steps.
+  double density_band = 0.5;
 };
 
 // A view of the live state: the spans point into the solver's particle arrays (no copies) and are
@@ -49,7 +53,7 @@ template <int D> struct Snapshot {
 template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions options);
 
 // Checks one step's state: finite fields, density band, particles inside the domain, dt collapse.
-template <int D> void check_health(const Solver<D>& s, double dt_first, double dt_collapse, const Vec<D>& lo,
+template <int D> void check_health(const Solver<D>& s, double dt_first, const RunOptions& o, const Vec<D>& lo,
                                    const Vec<D>& hi);
 
 }  // namespace rime
