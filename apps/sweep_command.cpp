@@ -3,7 +3,13 @@
 // with the reference curves of data/ overlaid, and a gnuplot script that redraws them from the table.
 #include "commands.hpp"
 #include "svg_plot.hpp"
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <limits>
+#include <mutex>
+#include <omp.h>
+#include <thread>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -65,23 +71,54 @@ int sweep(const SweepArgs& a) {
   csv << "# rime sweep of case '" << a.base.preset << "' over " << name << "; R/dx = " << a.base.resolution
       << "; units: velocity m/s, wall_temperature C, weber 1, beta_max 1, icing_time s, wall_seconds s\n"
       << name << ",beta_max,extent_max,icing_time,final_frozen_fraction,steps,particles,wall_seconds\n";
+  // The runs go to a pool of min(cores, runs) workers, the cores split between them: each run's result
+  // does not depend on its thread count (gather-style sweeps), so the table is the same as a serial sweep's.
+  const std::size_t n = values.size();
+  const int cores = std::max(1, omp_get_num_procs());
+  const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(cores), n));
+  std::vector<RunSummary> results(n);
+  std::vector<std::string> errors(n);
+  std::atomic<std::size_t> next{0};
+  std::mutex print;
+  auto work = [&] {
+    omp_set_num_threads(std::max(1, cores / workers));
+    for (std::size_t k; (k = next++) < n;) {
+      RunArgs r = a.base;
+      const double v = values[k];
+      if (name == "velocity") r.velocity = v;
+      else if (name == "wall_temperature") r.wall_temperature = v;
+      else r.weber = v;
+      r.out = a.base.out + "/" + fmt::format("{}_{:g}", name, v);
+      r.quiet = a.base.quiet || workers > 1;
+      try {
+        results[k] = run_case(r, "run");
+      } catch (const std::exception& e) {
+        errors[k] = e.what();
+      }
+      const std::lock_guard<std::mutex> lock(print);
+      const RunSummary& s = results[k];
+      if (!errors[k].empty()) fmt::print("{} = {:g}: failed: {}\n", name, v, errors[k]);
+      else
+        fmt::print("{} = {:g}: beta_max {:.3f}, icing time {}, {:.1f} s wall\n", name, v, s.beta_max,
+                   std::isnan(s.icing_time) ? std::string("not reached") : fmt::format("{:.3f} s", s.icing_time), s.wall_seconds);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+
   Series beta{"rime (2-D), wetted R/R_d", {}, {}}, icing{"rime (2-D)", {}, {}};
-  for (double v : values) {
-    RunArgs r = a.base;
-    if (name == "velocity") r.velocity = v;
-    else if (name == "wall_temperature") r.wall_temperature = v;
-    else r.weber = v;
-    r.out = a.base.out + "/" + fmt::format("{}_{:g}", name, v);
-    fmt::print("{} = {:g}\n", name, v);
-    const RunSummary s = run_case(r, "run");
-    csv << v << ',' << s.beta_max << ',' << s.extent_max << ',' << s.icing_time << ',' << s.final_frozen << ',' << s.steps << ','
-        << s.particles << ',' << s.wall_seconds << '\n';
-    csv.flush();
-    beta.x.push_back(v); beta.y.push_back(s.beta_max);
-    icing.x.push_back(v); icing.y.push_back(s.icing_time);
-    fmt::print("  beta_max {:.3f}, icing time {}, {:.1f} s wall\n", s.beta_max,
-               std::isnan(s.icing_time) ? std::string("not reached") : fmt::format("{:.3f} s", s.icing_time), s.wall_seconds);
+  for (std::size_t k = 0; k < n; ++k) {
+    const RunSummary& s = results[k];
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const bool ok = errors[k].empty();
+    csv << values[k] << ',' << (ok ? s.beta_max : nan) << ',' << (ok ? s.extent_max : nan) << ',' << (ok ? s.icing_time : nan) << ','
+        << (ok ? s.final_frozen : nan) << ',' << s.steps << ',' << s.particles << ',' << s.wall_seconds << '\n';
+    beta.x.push_back(values[k]); beta.y.push_back(ok ? s.beta_max : nan);
+    icing.x.push_back(values[k]); icing.y.push_back(ok ? s.icing_time : nan);
   }
+  csv.flush();
   const std::map<std::string, std::string> label{{"velocity", "impact velocity, m/s"},
                                                  {"wall_temperature", "wall temperature, C"}, {"weber", "Weber number"}};
   std::vector<Series> spread{beta};
@@ -96,7 +133,9 @@ int sweep(const SweepArgs& a) {
      << "set output 'sweep_icing_time_gnuplot.svg'\nset ylabel 'icing time, s'\n"
      << "plot 'sweep.csv' using 1:4 with linespoints title 'rime (2-D)'\n";
   fmt::print("wrote {}, {}/sweep_beta_max.svg, {}/sweep_icing_time.svg\n", table, a.base.out, a.base.out);
-  return 0;
+  const auto failed = std::count_if(errors.begin(), errors.end(), [](const std::string& e) { return !e.empty(); });
+  if (failed) fmt::print(stderr, "rime: {} of {} runs failed (their rows are NaN)\n", failed, n);
+  return failed ? 1 : 0;
 }
 
 }  // namespace rime::app
