@@ -79,13 +79,15 @@ RunSummary run_case(const RunArgs& a, const std::string& stem) {
       charted_half = true;
     }
     if (last) cloud_chart(s, a.out + "/" + stem + "_cloud_final.svg", c.dx);
+    const double row_interval = s.stage == Stage::flow ? a.every / 10.0 : 1e-3;
     if (s.t >= next_fields || last) {
       writer.write_fields(s);
       next_fields = s.stage == Stage::flow ? s.t + a.every : s.t * 1.5 + a.every;
+      next_row = s.t + row_interval;
     } else if (s.t >= next_row) {
       writer.write_observers(s);
+      next_row = s.t + row_interval;
     }
-    next_row = s.t + (s.stage == Stage::flow ? a.every / 10.0 : 1e-3);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!a.quiet && (wall >= next_print || last)) {
       const double progress = std::max(s.obs.frozen_fraction, s.stage == Stage::flow ? 0.0 : 0.01);

@@ -101,12 +101,8 @@ Solver<D>::Solver(SolverSetup<D> setup)
   const std::size_t N = P_.size();
   aux_.resize(N);
   rates_.resize(N);
-  for (std::size_t i = 0; i < N; ++i) {
-    const Material& mat = S_.materials.at(P_.material[i]);
-    aux_.lambda[i] = mat.conductivity(P_.phi[i]);
-    if (!P_.T_held[i]) P_.T[i] = mat.curve.temperature(P_.e[i]);
-  }
-  thermo_update();
+  for (auto m : P_.material) require(m < S_.materials.size(), "particle material index", m, "< number of materials");
+  update_thermodynamic_state(P_, S_.materials, aux_.lambda, lambda_ice_);  // T, phi, lambda from e
   evaluate(true);
 }
 
