@@ -11,7 +11,7 @@ target_sources(rime
     particles/particles.cppm
     neighbours/neighbours.cppm
     fluid/state.cppm fluid/terms.cppm fluid/surface.cppm fluid/fluid.cppm
-    thermal/conduction.cppm thermal/phase.cppm thermal/reference.cppm thermal/thermal.cppm
+    thermal/conduction.cppm thermal/phase.cppm thermal/reference.cppm thermal/implicit.cppm thermal/thermal.cppm
     integrate/options.cppm integrate/solver.cppm integrate/integrate.cppm
     scene/scene.cppm
     observe/observe.cppm
@@ -21,8 +21,9 @@ target_sources(rime
     io/io.cppm
     rime.cppm
   PRIVATE
+    thermal/implicit.cpp
     stepper/simulate.cpp
     io/writer.cpp
-    verify/fluid_cases.cpp verify/flow_cases.cpp verify/thermal_cases.cpp verify/registry.cpp
+    verify/fluid_cases.cpp verify/flow_cases.cpp verify/thermal_cases.cpp verify/stage_cases.cpp verify/registry.cpp
 )
 target_link_libraries(rime PUBLIC rime_abi Eigen3::Eigen PRIVATE HDF5::HDF5 $<BUILD_INTERFACE:rime_warnings>)

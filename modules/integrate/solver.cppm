@@ -4,6 +4,7 @@
 module;
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <tuple>
 #include <utility>
 #include <variant>
@@ -36,6 +37,10 @@ public:
 
   void step();             // flow and heat, predictor-corrector
   void step_heat_only();   // particles held in place, heat conduction and freezing only
+  // The same with backward Euler (backward_euler_enthalpy): the step is chosen for accuracy by
+  // the options' bounds on the change of liquid fraction and temperature, and may be rejected and halved.
+  void step_heat_implicit(const ImplicitHeatOptions& options);
+  const ImplicitSolve& last_solve() const { return solve_; }
 
   double time() const { return t_; }
   long steps() const { return n_; }
@@ -77,6 +82,8 @@ private:
   TimeStepBounds bounds_;
   std::vector<Vec<D>> x0_, v0_;
   std::vector<double> rho0_, e0_;
+  double dt_heat_ = 0.0;       // the implicit heat stage's next step, s
+  ImplicitSolve solve_{};
   bool pairs_fresh_ = false;  // pair cache valid for the current positions (heat stage)
   double heat_rate_to_held_ = 0.0, heat_to_held_ = 0.0;
   double t_ = 0.0, dt_ = 0.0;
@@ -299,6 +306,47 @@ template <int D> void Solver<D>::step_heat_only() {
   t_ += dt_;
   ++n_;
   evaluate(false);
+}
+
+template <int D> void Solver<D>::step_heat_implicit(const ImplicitHeatOptions& o) {
+  if (!S_.options.heat) return step_heat_only();
+  if (dt_heat_ <= 0.0) dt_heat_ = bounds_.heat;
+  e0_ = P_.e;
+  const std::vector<double> T0 = P_.T, phi0 = P_.phi;
+  const bool harmonic = S_.options.interface == InterfaceConductance::harmonic;
+  for (int attempt = 0;; ++attempt) {
+    const double dt = std::min(dt_heat_, o.max_dt);
+    solve_ = harmonic ? backward_euler_enthalpy<D, HarmonicInterface>(P_, pairs_, S_.materials, lambda_ice_, S_.constants.h, dt, e0_, aux_.lambda, o)
+                      : backward_euler_enthalpy<D, ArithmeticInterface>(P_, pairs_, S_.materials, lambda_ice_, S_.constants.h, dt, e0_, aux_.lambda, o);
+    double dphi = 0.0, dT = 0.0;
+    for (std::size_t i = 0; i < P_.size(); ++i) {
+      dphi = std::max(dphi, std::abs(P_.phi[i] - phi0[i]));
+      dT = std::max(dT, std::abs(P_.T[i] - T0[i]));
+    }
+    if (!solve_.converged || !(dphi <= 2.0 * o.max_dphi && dT <= 2.0 * o.max_dT)) {
+      P_.e = e0_;
+      thermo_update();
+      dt_heat_ = 0.5 * dt;
+      if (attempt == 40)
+        throw InstabilityError("implicit heat stage: no step down to " + std::to_string(dt) + " s converges (step " +
+                               std::to_string(n_) + ", t = " + std::to_string(t_) + " s)");
+      continue;
+    }
+    // The conservative update: the implicit temperatures drive the antisymmetric pair fluxes, so
+    // total energy is conserved to round-off whatever the Newton residual.
+    evaluate(false);
+    for_each_particle(P_.size(), [&](std::size_t i) { if (!P_.T_held[i]) P_.e[i] = e0_[i] + dt * rates_.de[i]; });
+    heat_to_held_ += dt * heat_rate_to_held_;
+    thermo_update();
+    freeze_solidified(P_);
+    dt_ = dt;
+    t_ += dt;
+    ++n_;
+    evaluate(false);
+    const double grow = std::min(o.max_dphi / std::max(dphi, 1e-300), o.max_dT / std::max(dT, 1e-300));
+    dt_heat_ = dt * std::clamp(0.9 * grow, 0.5, 2.0);
+    return;
+  }
 }
 
 }  // namespace rime

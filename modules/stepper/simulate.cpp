@@ -41,10 +41,13 @@ void check_health(const Solver<D>& s, double dt_first, const RunOptions& o, cons
                            std::to_string(dt_first) + " s) at step " + std::to_string(s.steps()));
 }
 
-// Droplet particles not connected through kernel neighbours to a wall particle: splashed-off fragments.
+// Droplet particles not connected to a wall particle through a chain of particles in contact (closer
+// than 1.5 dx): splashed-off fragments. Through the kernel's tail alone (up to 3 h) a fragment hovering
+// a few spacings above the ice would still count, and it freezes through that tail over many seconds.
 template <int D> std::vector<std::uint8_t> detached_particles(const Solver<D>& s) {
   const auto& P = s.particles();
   const auto& pl = s.pairs();
+  const double contact = 1.5 * s.setup().constants.dx;
   std::vector<std::uint8_t> reached(P.size(), 0);
   std::vector<std::size_t> queue;
   for (std::size_t i = 0; i < P.size(); ++i) if (P.kind[i] == Kind::wall) { reached[i] = 1; queue.push_back(i); }
@@ -52,7 +55,7 @@ template <int D> std::vector<std::uint8_t> detached_particles(const Solver<D>& s
     const std::size_t i = queue.back();
     queue.pop_back();
     for (auto k = pl.start[i]; k < pl.start[i] + pl.count[i]; ++k)
-      if (!reached[pl.j[k]]) { reached[pl.j[k]] = 1; queue.push_back(pl.j[k]); }
+      if (!reached[pl.j[k]] && pl.r[k] < contact) { reached[pl.j[k]] = 1; queue.push_back(pl.j[k]); }
   }
   for (auto& r : reached) r = !r;
   return reached;
@@ -96,7 +99,9 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o) {
       for (auto k : P.kind) any_wall = any_wall || k == Kind::wall;
       if (any_wall) detached = detached_particles(solver);
     }
-    if (stage == Stage::flow) solver.step(); else solver.step_heat_only();
+    if (stage == Stage::flow) solver.step();
+    else if (o.heat_scheme == HeatScheme::implicit) solver.step_heat_implicit(o.implicit);
+    else solver.step_heat_only();
     if (dt_first == 0.0) dt_first = solver.dt();
     check_health(solver, stage == Stage::flow ? dt_first : 0.0, o, lo, hi);
     obs = observe(P, c.reference, c.dx, detached.empty() ? nullptr : &detached);

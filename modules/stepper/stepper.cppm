@@ -13,6 +13,9 @@ export import rime.integrate;
 export namespace rime {
 
 enum class Stage { flow, heat };
+// The heat stage's scheme: explicit (the midpoint rule at the conduction bound, the reference) or
+// backward Euler with a step chosen for accuracy (fast: a freeze of seconds in hundreds of steps).
+enum class HeatScheme { explicit_midpoint, implicit };
 
 struct RunOptions {
   double t_end = 1e-3;                 // s
@@ -28,6 +31,8 @@ struct RunOptions {
   double settle_fraction = 0.01;
   double settle_after = 0.0;           // s
   double flow_until = 1e300;           // s: the heat stage starts by this time even if still moving
+  HeatScheme heat_scheme = HeatScheme::implicit;
+  ImplicitHeatOptions implicit{};
   double dt_collapse = 1e-3;           // instability: dt below this fraction of the first dt
   // instability: liquid density outside (1 -/+ band) rho_0. A stable 2 m/s impact at R/dx = 40 passes
   // 1.2 rho_0 for a few steps at first contact (water hammer: rho c U is 0.1 rho_0 c^2 with c = 10 U,

@@ -2,6 +2,7 @@
 // rime.thermal:conduction: SPH heat conduction and the work terms of the energy equation (eq. 6/14).
 module;
 #include <cmath>
+#include <vector>
 export module rime.thermal:conduction;
 import rime.fluid;
 
@@ -27,14 +28,19 @@ struct HarmonicInterface {
 // with m_i the thermal mass. The plain gradient keeps the pair sum antisymmetric, so the heat that
 // leaves i enters j and total energy is conserved to round-off.
 template <int D, class Interface> struct HeatConduction {
-  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
-    const auto& P = c.P;
-    const auto& l = c.aux.lambda;
+  // G_ij = -V_i V_j K_ij x_ij . grad_i W_ij / (|x_ij|^2 + 0.01 h^2) >= 0, symmetric in i and j:
+  // m_i de_i/dt = sum_j G_ij (T_j - T_i). The implicit heat stage assembles its matrix from it.
+  static double coupling(const Particles<D>& P, const std::vector<double>& lambda, double h, const Pair<D>& q) {
+    const auto& l = lambda;
     const double K = P.T_held[q.j]   ? Interface::held(l[q.i], l[q.j])
                      : P.T_held[q.i] ? Interface::held(l[q.j], l[q.i])
                                      : Interface::conductance(l[q.i], l[q.j]);
-    const double F = q.xij.dot(q.gradW) / (q.r * q.r + 0.01 * c.k.h * c.k.h);
-    s.de += P.V(q.i) / P.m_th[q.i] * P.V(q.j) * K * (P.T[q.i] - P.T[q.j]) * F;
+    const double F = q.xij.dot(q.gradW) / (q.r * q.r + 0.01 * h * h);
+    return -P.V(q.i) * P.V(q.j) * K * F;
+  }
+  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+    const auto& P = c.P;
+    s.de += coupling(P, c.aux.lambda, c.k.h, q) * (P.T[q.j] - P.T[q.i]) / P.m_th[q.i];
   }
 };
 

@@ -4,3 +4,4 @@ export module rime.thermal;
 export import :conduction;
 export import :phase;
 export import :reference;
+export import :implicit;

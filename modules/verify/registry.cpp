@@ -10,7 +10,7 @@ namespace rime {
 
 std::vector<std::string> verification_names() {
   return {"hydrostatic", "laplace", "oscillation", "contact-angle", "momentum", "dambreak", "no-penetration",
-          "time-order", "contact-temperature", "slab", "stefan1", "stefan2", "energy", "latent-plateau"};
+          "time-order", "contact-temperature", "slab", "stefan1", "stefan2", "energy", "latent-plateau", "heat-schemes"};
 }
 
 std::vector<Verification> run_verification(const std::string& name, double scale, const std::string& data_dir) {
@@ -32,9 +32,19 @@ std::vector<Verification> run_verification(const std::string& name, double scale
     return {verify_contact_temperature({.metal = "aluminium", .cells = cells(5)}), verify_contact_temperature({.metal = "copper", .cells = cells(5)}),
             verify_contact_temperature({.metal = "aluminium", .harmonic = false, .cells = cells(5)})};
   if (name == "slab") return {verify_slab({.cells = cells(40)})};
-  if (name == "stefan1") return {verify_stefan({.T_wall = -20.0, .T_initial = 0.0, .cells = cells(60)})};
-  if (name == "stefan2") return {verify_stefan({.T_wall = -20.0, .T_initial = 20.0, .cells = cells(80)})};
-  if (name == "energy") return verify_energy(cells(16));
+  if (name == "stefan1" || name == "stefan2") {
+    const bool one = name == "stefan1";
+    StefanParams p{.T_wall = -20.0, .T_initial = one ? 0.0 : 20.0, .cells = cells(one ? 60 : 80)};
+    StefanParams fast = p;
+    fast.scheme = HeatScheme::implicit;
+    return {verify_stefan(p), verify_stefan(fast)};
+  }
+  if (name == "energy") {
+    auto all = verify_energy(cells(16));
+    for (auto& v : verify_energy(cells(16), HeatScheme::implicit)) all.push_back(v);
+    return all;
+  }
+  if (name == "heat-schemes") return {verify_heat_schemes({.cells = cells(6)})};
   if (name == "latent-plateau") return {verify_latent_plateau(cells(20))};
   throw InputError("unknown verification case '" + name + "'");
 }

@@ -48,12 +48,14 @@ std::vector<double> layer_means(const Snapshot<2>& s, double dx, double z0, int 
   return sum;
 }
 
-RunOptions heat_run(double t_end, int outputs = 1) {
+RunOptions heat_run(double t_end, int outputs = 1, HeatScheme scheme = HeatScheme::explicit_midpoint) {
   RunOptions o;
   o.t_end = t_end;
   o.every = t_end / outputs;
+  o.heat_scheme = scheme;
   return o;
 }
+const char* suffix(HeatScheme s) { return s == HeatScheme::implicit ? "-implicit" : ""; }
 }  // namespace
 
 Verification verify_contact_temperature(const ContactTemperatureParams& p) {
@@ -112,7 +114,7 @@ Verification verify_stefan(const StefanParams& p) {
   // the front of an enthalpy method: the frozen thickness, sum over a column of (1 - phi) dx
   double worst = 0.0;
   int samples = 0;
-  for (const auto& s : simulate(c, heat_run(t_end, 4))) {
+  for (const auto& s : simulate(c, heat_run(t_end, 4, p.scheme))) {
     if (s.t < 0.5 * t_end) continue;
     const auto phi = layer_means(s, dx, 0.0, p.cells, s.phi);
     double front = 0.0;
@@ -121,37 +123,37 @@ Verification verify_stefan(const StefanParams& p) {
     worst = std::max(worst, std::abs(front - exact) / exact);
     ++samples;
   }
-  return {one_phase ? "stefan1" : "stefan2", "freezing-front position, worst relative error", worst, 0.0, worst, 0.03,
+  return {std::string(one_phase ? "stefan1" : "stefan2") + suffix(p.scheme), "freezing-front position, worst relative error", worst, 0.0, worst, 0.03,
           "wall " + num(p.T_wall) + " C, liquid " + num(T_start) + " C, lambda = " + num(lambda) + ", " +
               std::to_string(p.cells) + " layers of 1e-4 m, " + std::to_string(samples) + " samples to t = " + num(t_end) + " s"};
 }
 
-std::vector<Verification> verify_energy(int cells) {
+std::vector<Verification> verify_energy(int cells, HeatScheme scheme) {
   const double dx = 1e-4;
   // (a) insulated: a warm block on a cold ice block, nothing held, freezing at the contact
   Case<2> a = strip(dx, cells * dx, 5.0, cells * dx, 0, -30.0, Thermal::free);
   a.bodies[1].kind = Kind::fluid;  // the lower block is frozen water, it becomes ice at once
   const double t_end = 0.05;
   double E0 = 0.0, E1 = 0.0, scale = 0.0;
-  for (const auto& s : simulate(a, heat_run(t_end))) {
+  for (const auto& s : simulate(a, heat_run(t_end, 1, scheme))) {
     if (s.step == 0) {
       E0 = s.obs.internal_energy;
       for (std::size_t i = 0; i < s.x.size(); ++i) scale += s.solver->particles().m_th[i] * water().curve.L;
     }
     E1 = s.obs.internal_energy;
   }
-  Verification insulated{"energy-insulated", "|E(t) - E(0)| / (M L), insulated box with freezing", std::abs(E1 - E0) / scale,
+  Verification insulated{std::string("energy-insulated") + suffix(scheme), "|E(t) - E(0)| / (M L), insulated box with freezing", std::abs(E1 - E0) / scale,
                          0.0, std::abs(E1 - E0) / scale, 1e-12, "two blocks 5 C and -30 C, t = 0.05 s"};
   // (b) an isothermal wall: the enthalpy lost equals the heat taken in by the wall
   Case<2> b = strip(dx, cells * dx, 5.0, 4 * dx, 1, -25.0, Thermal::held);
   double F0 = 0.0, F1 = 0.0, Q = 0.0;
-  for (const auto& s : simulate(b, heat_run(t_end))) {
+  for (const auto& s : simulate(b, heat_run(t_end, 1, scheme))) {
     if (s.step == 0) F0 = s.obs.internal_energy;
     F1 = s.obs.internal_energy;
     Q = s.obs.heat_to_wall;
   }
   const double lost = F0 - F1;
-  Verification wall{"energy-wall", "|energy lost - heat into the wall| / heat into the wall", std::abs(lost - Q) / std::abs(Q),
+  Verification wall{std::string("energy-wall") + suffix(scheme), "|energy lost - heat into the wall| / heat into the wall", std::abs(lost - Q) / std::abs(Q),
                     0.0, std::abs(lost - Q) / std::abs(Q), 1e-9, "water 5 C on an isothermal wall at -25 C, t = 0.05 s"};
   return {insulated, wall};
 }

@@ -12,6 +12,7 @@ import rime.kernel;
 import rime.geometry;
 import rime.thermal;
 import rime.scene;
+import rime.cases;
 
 export namespace rime {
 
@@ -75,12 +76,20 @@ struct SlabParams { int cells = 40; double t_end = 0.5; };
 Verification verify_slab(const SlabParams& = {});
 
 // Thermal 3/4. Stefan problem: one-phase (liquid at T_m) or two-phase (liquid at T_i > T_m).
-struct StefanParams { double T_wall = -20.0; double T_initial = 0.0; int cells = 40; double t_end = 2.0; };
+struct StefanParams {
+  double T_wall = -20.0; double T_initial = 0.0; int cells = 40; double t_end = 2.0;
+  HeatScheme scheme = HeatScheme::explicit_midpoint;
+};
 Verification verify_stefan(const StefanParams& = {});
 
 // Thermal 5. Energy: conserved to round-off in an insulated box with phase change; with an
 // isothermal wall the energy change equals the heat that crossed it.
-std::vector<Verification> verify_energy(int cells = 16);
+std::vector<Verification> verify_energy(int cells = 16, HeatScheme scheme = HeatScheme::explicit_midpoint);
+
+// The fast heat stage against the explicit one: the icing time of a droplet on a conducting wall with
+// the heat stage stepped by backward Euler and by the explicit midpoint rule, from the same flow stage.
+struct HeatSchemeParams { int cells = 6; double speed = 2.0; WallModel wall = WallModel::conducting; };
+Verification verify_heat_schemes(const HeatSchemeParams& = {});
 
 // Thermal 6. A freezing particle stays inside the mushy range while its liquid fraction goes 1 -> 0.
 Verification verify_latent_plateau(int cells = 20);

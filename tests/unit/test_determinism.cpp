@@ -36,3 +36,25 @@ TEST_CASE("one and two threads give bitwise identical fields", "[determinism]") 
     same = same && a.x[i] == b.x[i] && a.v[i] == b.v[i] && a.rho[i] == b.rho[i] && a.T[i] == b.T[i];
   CHECK(same);
 }
+
+namespace {
+std::vector<double> freeze_with(int threads) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  DropletImpact d = hu_case(2.0, 6);
+  d.wall_model = WallModel::conducting;
+  RunOptions o;
+  o.t_end = 0.05;
+  o.flow_until = 2e-4;  // then the implicit heat stage: Newton and conjugate gradients
+  std::vector<double> e;
+  for (const auto& snap : simulate(droplet_on_wall<2>(d), o)) e.assign(snap.T.begin(), snap.T.end());
+  omp_set_num_threads(before);
+  return e;
+}
+}  // namespace
+
+TEST_CASE("the implicit heat stage gives bitwise identical temperatures on one and two threads", "[determinism]") {
+  const auto a = freeze_with(1), b = freeze_with(2);
+  REQUIRE(a.size() == b.size());
+  CHECK(a == b);
+}

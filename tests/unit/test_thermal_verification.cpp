@@ -39,3 +39,7 @@ TEST_CASE("energy is conserved to round-off and the wall's heat closes the budge
 TEST_CASE("a freezing particle stays in the mushy range while its liquid fraction goes from 1 to 0", "[thermal][verification]") {
   for (const auto& v : run_verification("latent-plateau")) check(v);
 }
+
+TEST_CASE("the implicit heat stage gives the explicit stage's icing time within 2 %", "[thermal][verification][heat-stage]") {
+  for (const auto& v : run_verification("heat-schemes")) check(v);
+}

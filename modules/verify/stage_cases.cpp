@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+// The fast (implicit) heat stage against the explicit one on the same droplet freeze.
+module;
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+module rime.verify;
+
+namespace rime {
+
+namespace {
+struct Freeze { double icing_time = std::numeric_limits<double>::quiet_NaN(); long heat_steps = 0; double heat_wall_s = 0.0; };
+
+Freeze freeze(const Case<2>& c, double flow_until, HeatScheme scheme) {
+  RunOptions o;
+  o.t_end = 30.0;
+  o.every = 0.0;
+  o.stop_frozen_fraction = 0.999;
+  o.flow_until = flow_until;
+  o.heat_scheme = scheme;
+  Freeze f;
+  long first_heat_step = -1;
+  auto heat_start = std::chrono::steady_clock::now();
+  for (const auto& s : simulate(c, o)) {
+    if (s.stage == Stage::heat && first_heat_step < 0) { first_heat_step = s.step; heat_start = std::chrono::steady_clock::now(); }
+    f.icing_time = s.obs.icing_time;
+    f.heat_steps = first_heat_step < 0 ? 0 : s.step - first_heat_step;
+  }
+  f.heat_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - heat_start).count();
+  return f;
+}
+}  // namespace
+
+Verification verify_heat_schemes(const HeatSchemeParams& p) {
+  DropletImpact d = hu_case(p.speed, p.cells);
+  d.wall_model = p.wall;
+  const Case<2> c = droplet_on_wall<2>(d);
+  const double flow_until = 4.0 * d.radius / d.speed;
+  const Freeze slow = freeze(c, flow_until, HeatScheme::explicit_midpoint), fast = freeze(c, flow_until, HeatScheme::implicit);
+  std::ostringstream note;
+  note << "Hu droplet " << p.speed << " m/s, R/dx = " << p.cells << ", "
+       << (p.wall == WallModel::conducting ? "conducting" : "isothermal") << " aluminium wall at -25 C; heat stage: explicit "
+       << slow.heat_steps << " steps in " << slow.heat_wall_s << " s, implicit " << fast.heat_steps << " steps in "
+       << fast.heat_wall_s << " s";
+  return {"heat-schemes", "icing time, implicit heat stage (expected: explicit), s", fast.icing_time, slow.icing_time,
+          std::abs(fast.icing_time - slow.icing_time) / slow.icing_time, 0.02, note.str()};
+}
+
+}  // namespace rime
