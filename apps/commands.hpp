@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The rime app's subcommands; each returns the process exit code.
 #pragma once
+#include <csignal>
 #include <string>
 #include <vector>
 
@@ -26,14 +27,20 @@ struct RunArgs {
   double every = 2e-4;             // s between field snapshots during the flow stage
   std::string out = "out";
   bool quiet = false;
+  long checkpoint_steps = 0;        // > 0: a checkpoint every this many steps
+  double checkpoint_seconds = 60.0; // > 0: a checkpoint every this many seconds of wall time
+  std::string resume;               // non-empty: continue the run whose checkpoint is in this directory
+  std::vector<std::string> command; // the command line, saved in checkpoints to rebuild the case on resume
 };
 
 struct RunSummary {
   double beta_max = 0.0, extent_max = 0.0, icing_time = 0.0, final_frozen = 0.0, wall_seconds = 0.0;
-  long steps = 0, particles = 0;
+  long steps = 0, particles = 0, checkpoints = 0;
+  int interrupted = 0;              // the signal that stopped the run, 0 if none
   std::string h5, xdmf, csv;
 };
-RunSummary run_case(const RunArgs&, const std::string& stem);
+// `stop`: polled after every step; non-zero ends the run with a checkpoint (the signal number).
+RunSummary run_case(const RunArgs&, const std::string& stem, const volatile std::sig_atomic_t* stop = nullptr);
 int run(const RunArgs&);
 
 struct SweepArgs {

@@ -3,10 +3,17 @@
 #include "commands.hpp"
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <string>
+#include <vector>
 #include <fmt/format.h>
 import rime;
 
 namespace {
+void add_checkpoint_options(CLI::App* c, rime::app::RunArgs& r) {
+  c->add_option("--checkpoint-steps", r.checkpoint_steps, "write a checkpoint every N steps (0: off)")->check(CLI::Range(0L, 1000000000L));
+  c->add_option("--checkpoint-seconds", r.checkpoint_seconds, "write a checkpoint every T s of wall time (0: off)")->check(CLI::Range(0.0, 1e7));
+}
+
 void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
   c->add_option("--case", r.preset, "hu | chen | copper | weber")->check(CLI::IsMember({"hu", "chen", "copper", "weber"}));
   c->add_option("--file", r.case_file, "TOML case file (see cases/*.toml)")->check(CLI::ExistingFile);
@@ -20,6 +27,18 @@ void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
   c->add_option("--out", r.out, "output directory");
   c->add_flag("--quiet", r.quiet, "no progress lines");
 }
+
+// The command line of a run, as saved in its checkpoint, parsed again to rebuild its case.
+rime::app::RunArgs parse_saved_run(const std::vector<std::string>& command) {
+  CLI::App app{"saved run"};
+  rime::app::RunArgs r;
+  add_run_options(&app, r);
+  add_checkpoint_options(&app, r);
+  std::vector<std::string> reversed(command.rbegin(), command.rend());  // CLI11 takes them last first
+  app.parse(reversed);
+  r.command = command;
+  return r;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -29,6 +48,9 @@ int main(int argc, char** argv) {
   rime::app::RunArgs run;
   auto* r = app.add_subcommand("run", "run one droplet impact to complete freezing; writes HDF5 + XDMF + CSV");
   add_run_options(r, run);
+  add_checkpoint_options(r, run);
+  r->add_option("--resume", run.resume, "continue the run whose checkpoint.h5 is in DIR (its other options are the saved ones)")
+      ->check(CLI::ExistingDirectory);
 
   rime::app::SweepArgs sweep;
   auto* s = app.add_subcommand("sweep", "run a study and plot icing time and maximum spreading against it");
@@ -49,7 +71,18 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
-    if (r->parsed()) return rime::app::run(run);
+    if (r->parsed()) {
+      if (!run.resume.empty()) {
+        if (argc > 4) throw rime::InputError("--resume DIR takes no other options: the run continues with its saved ones");
+        const std::string dir = run.resume;
+        run = parse_saved_run(rime::checkpoint_command(dir + "/checkpoint.h5"));
+        run.resume = dir;
+        run.out = dir;
+      } else {
+        run.command.assign(argv + 2, argv + argc);
+      }
+      return rime::app::run(run);
+    }
     if (s->parsed()) return rime::app::sweep(sweep);
     if (v->parsed()) return rime::app::verify(verify);
   } catch (const rime::InputError& e) {

@@ -4,6 +4,9 @@
 #include "svg_plot.hpp"
 #include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <memory>
+#include <optional>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -45,9 +48,20 @@ DropletImpact impact_from(const RunArgs& a) {
   if (!a.case_file.empty()) apply_case_file(a.case_file, d);
   return d;
 }
+
+// The loop's own variables, saved in a checkpoint in this order.
+struct LoopState {
+  double next_fields = 0.0, next_row = 0.0, charted_heat_start = 0.0, charted_half = 0.0, beta_max = 0.0, extent_max = 0.0,
+         wall_before = 0.0;
+  std::vector<double> values() const { return {next_fields, next_row, charted_heat_start, charted_half, beta_max, extent_max, wall_before}; }
+  static LoopState from(const std::vector<double>& v) {
+    require(v.size() == 7, "checkpoint loop values", static_cast<double>(v.size()), "7 (a checkpoint of another rime version?)");
+    return {v[0], v[1], v[2], v[3], v[4], v[5], v[6]};
+  }
+};
 }  // namespace
 
-RunSummary run_case(const RunArgs& a, const std::string& stem) {
+RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile std::sig_atomic_t* stop) {
   const DropletImpact d = impact_from(a);
   require(d.wall_temperature < 0.0, "wall temperature", d.wall_temperature, "< 0 C for a freezing study");
   require(a.t_end > 0.0, "t_end", a.t_end, "> 0 s");
@@ -57,12 +71,35 @@ RunSummary run_case(const RunArgs& a, const std::string& stem) {
   o.stop_frozen_fraction = 0.999;
   o.flow_until = a.flow_until > 0.0 ? a.flow_until : 4.0 * d.radius / std::max(d.speed, 0.1);
   o.settle_fraction = 0.01;
-  RunWriter<2> writer(a.out, stem, c);
+  const std::string checkpoint_path = a.out + "/checkpoint.h5";
+  std::optional<Checkpoint<2>> resume;
+  std::unique_ptr<RunWriter<2>> writer;
+  LoopState loop;
+  if (!a.resume.empty()) {
+    CheckpointExtras extras;
+    resume = load_checkpoint<2>(checkpoint_path, &extras);
+    loop = LoopState::from(extras.values);
+    writer = std::make_unique<RunWriter<2>>(a.out, stem, c, extras.writer);
+    if (!a.quiet) fmt::print("  resuming at step {} (t = {:.6e} s) from {}\n", resume->solver.step, resume->solver.t, checkpoint_path);
+    if (!writer->notice().empty()) fmt::print(stderr, "rime: {}\n", writer->notice());
+  } else {
+    writer = std::make_unique<RunWriter<2>>(a.out, stem, c);
+  }
   RunSummary r;
+  r.beta_max = loop.beta_max;
+  r.extent_max = loop.extent_max;
   const auto t0 = std::chrono::steady_clock::now();
-  double next_fields = 0.0, next_row = 0.0, next_print = 0.0;
-  bool charted_heat_start = false, charted_half = false;
-  for (const auto& s : simulate(c, o)) {
+  auto wall = [&] { return loop.wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  double next_print = 0.0, next_checkpoint = a.checkpoint_seconds > 0.0 ? a.checkpoint_seconds : 1e300;
+  auto save = [&](const Snapshot<2>& s) {
+    loop.beta_max = r.beta_max;
+    loop.extent_max = r.extent_max;
+    loop.wall_before = wall();
+    writer->flush();
+    save_checkpoint(checkpoint_path, s.checkpoint(), {a.command, loop.values(), writer->state()});
+    ++r.checkpoints;
+  };
+  for (const auto& s : simulate(c, o, std::move(resume))) {
     r.beta_max = std::max(r.beta_max, s.obs.spreading);
     r.extent_max = std::max(r.extent_max, s.obs.extent);
     r.steps = s.step;
@@ -70,43 +107,65 @@ RunSummary run_case(const RunArgs& a, const std::string& stem) {
     r.final_frozen = s.obs.frozen_fraction;
     r.icing_time = s.obs.icing_time;
     const bool last = s.obs.frozen_fraction >= o.stop_frozen_fraction || s.t >= a.t_end;
-    if (s.stage == Stage::heat && !charted_heat_start) {
+    if (s.stage == Stage::heat && loop.charted_heat_start == 0.0) {
       cloud_chart(s, a.out + "/" + stem + "_cloud_spread.svg", c.dx);
-      charted_heat_start = true;
+      loop.charted_heat_start = 1.0;
     }
-    if (s.obs.frozen_fraction >= 0.5 && !charted_half) {
+    if (s.obs.frozen_fraction >= 0.5 && loop.charted_half == 0.0) {
       cloud_chart(s, a.out + "/" + stem + "_cloud_half_frozen.svg", c.dx);
-      charted_half = true;
+      loop.charted_half = 1.0;
     }
     if (last) cloud_chart(s, a.out + "/" + stem + "_cloud_final.svg", c.dx);
     const double row_interval = s.stage == Stage::flow ? a.every / 10.0 : 1e-3;
-    if (s.t >= next_fields || last) {
-      writer.write_fields(s);
-      next_fields = s.stage == Stage::flow ? s.t + a.every : s.t * 1.5 + a.every;
-      next_row = s.t + row_interval;
-    } else if (s.t >= next_row) {
-      writer.write_observers(s);
-      next_row = s.t + row_interval;
+    if (s.t >= loop.next_fields || last) {
+      writer->write_fields(s);
+      loop.next_fields = s.stage == Stage::flow ? s.t + a.every : s.t * 1.5 + a.every;
+      loop.next_row = s.t + row_interval;
+    } else if (s.t >= loop.next_row) {
+      writer->write_observers(s);
+      loop.next_row = s.t + row_interval;
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!a.quiet && (wall >= next_print || last)) {
+    if (!a.quiet && (wall() >= next_print || last)) {
       const double progress = std::max(s.obs.frozen_fraction, s.stage == Stage::flow ? 0.0 : 0.01);
-      const double eta = progress > 0.01 ? wall * (1.0 - progress) / progress : std::numeric_limits<double>::quiet_NaN();
+      const double eta = progress > 0.01 ? wall() * (1.0 - progress) / progress : std::numeric_limits<double>::quiet_NaN();
       fmt::print("  t = {:9.4e} s  step {:7d}  {:5}  spreading {:5.2f}  frozen {:5.1f} %  wall {:6.1f} s  ETA {:6.1f} s\n", s.t, s.step,
-                 s.stage == Stage::flow ? "flow" : "heat", s.obs.spreading, 100.0 * s.obs.frozen_fraction, wall, eta);
-      next_print = wall + 2.0;
+                 s.stage == Stage::flow ? "flow" : "heat", s.obs.spreading, 100.0 * s.obs.frozen_fraction, wall(), eta);
+      next_print = wall() + 2.0;
+    }
+    if (stop && *stop) {  // SIGINT or SIGTERM: a final checkpoint, the output closed, then out
+      save(s);
+      r.interrupted = static_cast<int>(*stop);
+      break;
+    }
+    if (!last && ((a.checkpoint_steps > 0 && s.step > 0 && s.step % a.checkpoint_steps == 0) || wall() >= next_checkpoint)) {
+      save(s);
+      next_checkpoint = wall() + a.checkpoint_seconds;
     }
   }
-  writer.close();
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.h5 = writer.h5_path();
-  r.xdmf = writer.xdmf_path();
-  r.csv = writer.csv_path();
+  writer->close();
+  r.wall_seconds = wall();
+  r.h5 = writer->h5_path();
+  r.xdmf = writer->xdmf_path();
+  r.csv = writer->csv_path();
   return r;
 }
 
+namespace {
+// A signal handler may only set a flag of this type; the run loop polls it after every step.
+// It is the app's one global: nothing else is reachable from a handler.
+volatile std::sig_atomic_t received_signal = 0;
+extern "C" void on_stop_signal(int signal) { received_signal = signal; }
+}  // namespace
+
 int run(const RunArgs& a) {
-  const RunSummary r = run_case(a, "run");
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  const RunSummary r = run_case(a, "run", &received_signal);
+  if (r.interrupted) {
+    fmt::print(stderr, "rime: stopped by signal {} at step {}; output closed, checkpoint {}/checkpoint.h5 (continue with rime run --resume {})\n",
+               r.interrupted, r.steps, a.out, a.out);
+    return 128 + r.interrupted;
+  }
   fmt::print("\nsummary\n");
   fmt::print("  beta_max (wetted R/R_d)      {:.3f}\n", r.beta_max);
   fmt::print("  max lateral extent / R_d     {:.3f}\n", r.extent_max);

@@ -90,6 +90,7 @@ int sweep(const SweepArgs& a) {
       else r.weber = v;
       r.out = a.base.out + "/" + fmt::format("{}_{:g}", name, v);
       r.quiet = a.base.quiet || workers > 1;
+      r.checkpoint_seconds = 0.0;  // a sweep is rerun, not resumed: each case takes minutes
       try {
         results[k] = run_case(r, "run");
       } catch (const std::exception& e) {

@@ -21,3 +21,10 @@ add_test(NAME consumer_of_installed_package
   COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(consumer_of_installed_package PROPERTIES LABELS "install" TIMEOUT 600)
+
+# SIGKILL / SIGTERM at a random step, then `rime run --resume`: output bitwise identical (h5diff).
+if(RIME_BUILD_APPS)
+  add_test(NAME restart_kill_and_resume
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/kill_and_resume.sh $<TARGET_FILE:rime_app> ${CMAKE_CURRENT_BINARY_DIR}/kill_and_resume)
+  set_tests_properties(restart_kill_and_resume PROPERTIES LABELS "restart" TIMEOUT 300)
+endif()

@@ -29,9 +29,26 @@ template <int D> struct SolverSetup {
   Vec<D> origin = Vec<D>::Zero();    // start of the periodic interval, m
 };
 
+// Everything a solver carries from one step to the next besides its particles: with it a restored
+// solver continues bit for bit (the sweeps are not re-run, since wall densities read their own last value).
+template <int D> struct SolverState {
+  double t = 0.0, dt = 0.0, dt_heat = 0.0, heat_to_held = 0.0, heat_rate_to_held = 0.0;
+  long step = 0;
+  bool pairs_fresh = false;
+  std::vector<Vec<D>> neighbour_reference;  // positions of the last candidate-list build
+  AuxFields<D> aux;
+  Rates<D> rates;
+  TimeStepBounds bounds;
+};
+
 template <int D> class Solver {
 public:
   explicit Solver(SolverSetup<D> setup);
+  // Continues from a saved state; setup.particles must be the particles saved with it.
+  Solver(SolverSetup<D> setup, const SolverState<D>& state);
+  SolverState<D> state() const {
+    return {t_, dt_, dt_heat_, heat_to_held_, heat_rate_to_held_, n_, pairs_fresh_, search_.reference(), aux_, rates_, bounds_};
+  }
   Solver(const Solver&) = delete;             // holds a reference into its own setup
   Solver& operator=(const Solver&) = delete;
 
@@ -82,11 +99,11 @@ private:
   TimeStepBounds bounds_;
   std::vector<Vec<D>> x0_, v0_;
   std::vector<double> rho0_, e0_;
-  double dt_heat_ = 0.0;       // the implicit heat stage's next step, s
   ImplicitSolve solve_{};
   bool pairs_fresh_ = false;  // pair cache valid for the current positions (heat stage)
   double heat_rate_to_held_ = 0.0, heat_to_held_ = 0.0;
   double t_ = 0.0, dt_ = 0.0;
+  double dt_heat_ = 0.0;      // the implicit heat stage's next step, s
   long n_ = 0;
 };
 
@@ -111,6 +128,25 @@ Solver<D>::Solver(SolverSetup<D> setup)
   for (auto m : P_.material) require(m < S_.materials.size(), "particle material index", m, "< number of materials");
   update_thermodynamic_state(P_, S_.materials, aux_.lambda, lambda_ice_);  // T, phi, lambda from e
   evaluate(true);
+}
+
+template <int D>
+Solver<D>::Solver(SolverSetup<D> setup, const SolverState<D>& st)
+    : S_(std::move(setup)),
+      kernel_(detail::make_kernel<D>(S_.options.kernel, S_.constants.h)),
+      W0_(std::visit([](const auto& k) { return k.W(0.0); }, kernel_)),
+      lambda_ice_(S_.options.ice.lambda_ice(S_.wall_conductivity, S_.materials.at(0).lambda_s, S_.impact_speed)),
+      search_(std::visit([](const auto& k) { return k.support(); }, kernel_), 0.1 * S_.constants.h, S_.period,
+              S_.origin),
+      aux_(st.aux), rates_(st.rates), bounds_(st.bounds), pairs_fresh_(st.pairs_fresh),
+      heat_rate_to_held_(st.heat_rate_to_held), heat_to_held_(st.heat_to_held), t_(st.t), dt_(st.dt), dt_heat_(st.dt_heat),
+      n_(st.step) {
+  const std::size_t N = P_.size();
+  require(st.neighbour_reference.size() == N && aux_.lambda.size() == N && rates_.de.size() == N,
+          "saved solver state: particles", N, "equal to the saved state's");
+  for (auto m : P_.material) require(m < S_.materials.size(), "particle material index", m, "< number of materials");
+  search_.build(st.neighbour_reference);  // the same candidate lists, so the same pair order
+  std::visit([&](const auto& kern) { search_.refresh(P_.x, kern, pairs_); }, kernel_);
 }
 
 template <int D> void Solver<D>::evaluate(bool flow) {

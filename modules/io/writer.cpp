@@ -11,8 +11,10 @@ module;
 #include <string>
 #include <vector>
 module rime.io;
+#include "hdf5_util.hpp"  // in the purview: its helpers belong to rime.io
 
 namespace rime {
+using namespace h5;
 
 std::vector<Column> observer_columns() {
   return {{"t", "s"}, {"step", "1"}, {"dt", "s"}, {"spreading", "1 (R/R_d)"}, {"extent", "1 (R/R_d)"}, {"height", "m"},
@@ -27,49 +29,6 @@ template <int D> std::vector<double> observer_row(const Snapshot<D>& s) {
           o.bottom_temperature, o.kinetic_energy, o.internal_energy, o.heat_to_wall, o.detached_fraction};
 }
 
-void check(herr_t status, const std::string& what) {
-  if (status < 0) throw Error("HDF5: " + what + " failed");
-}
-hid_t checked(hid_t id, const std::string& what) {
-  if (id < 0) throw Error("HDF5: " + what + " failed");
-  return id;
-}
-
-void attribute(hid_t where, const std::string& name, double value, const std::string& unit) {
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t a = checked(H5Acreate2(where, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name);
-  check(H5Awrite(a, H5T_NATIVE_DOUBLE, &value), "write attribute " + name);
-  H5Aclose(a);
-  H5Sclose(space);
-  if (unit.empty()) return;
-  const hid_t str = H5Tcopy(H5T_C_S1);
-  H5Tset_size(str, unit.size());
-  const hid_t s2 = H5Screate(H5S_SCALAR);
-  const hid_t u = checked(H5Acreate2(where, (name + "_unit").c_str(), str, s2, H5P_DEFAULT, H5P_DEFAULT), "unit " + name);
-  H5Awrite(u, str, unit.c_str());
-  H5Aclose(u);
-  H5Sclose(s2);
-  H5Tclose(str);
-}
-
-// A chunked, deflated dataset of rows x cols written in one go.
-template <class T>
-void dataset(hid_t where, const std::string& name, hid_t type, const T* data, hsize_t rows, hsize_t cols) {
-  hsize_t dims[2] = {rows, cols};
-  const int rank = cols == 1 ? 1 : 2;
-  const hid_t space = H5Screate_simple(rank, dims, nullptr);
-  const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
-  if (rows > 0) {
-    hsize_t chunk[2] = {std::min<hsize_t>(rows, 65536), cols};
-    H5Pset_chunk(plist, rank, chunk);
-    H5Pset_deflate(plist, 4);
-  }
-  const hid_t d = checked(H5Dcreate2(where, name.c_str(), type, space, H5P_DEFAULT, plist, H5P_DEFAULT), "dataset " + name);
-  if (rows > 0) check(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
-  H5Dclose(d);
-  H5Pclose(plist);
-  H5Sclose(space);
-}
 }  // namespace
 
 template <int D> struct RunWriter<D>::Impl {
@@ -80,6 +39,7 @@ template <int D> struct RunWriter<D>::Impl {
   struct Frame { double t; std::size_t n; std::string group; };
   std::vector<Frame> frames;
   bool closed = false;
+  std::string notice;
 
   std::filesystem::path final(const char* ext) const { return dir / (stem + ext); }
   std::filesystem::path part(const char* ext) const { return dir / (stem + ext + std::string(".part")); }
@@ -131,14 +91,9 @@ template <int D> struct RunWriter<D>::Impl {
   }
 };
 
-template <int D> RunWriter<D>::RunWriter(const std::string& dir, const std::string& stem, const Case<D>& c)
-    : impl_(std::make_unique<Impl>()) {
-  impl_->dir = dir;
-  impl_->stem = stem;
-  std::filesystem::create_directories(dir);
-  impl_->file = checked(H5Fcreate(impl_->part(".h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
-                        "create " + impl_->part(".h5").string());
-  const hid_t g = checked(H5Gcreate2(impl_->file, "case", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group case");
+namespace {
+template <int D> void write_case(hid_t file, const Case<D>& c) {
+  const hid_t g = checked(H5Gcreate2(file, "case", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group case");
   attribute(g, "dimension", D, "");
   attribute(g, "dx", c.dx, "m");
   attribute(g, "h_over_dx", c.model.h_over_dx, "1");
@@ -157,8 +112,73 @@ template <int D> RunWriter<D>::RunWriter(const std::string& dir, const std::stri
     attribute(g, "body" + std::to_string(b) + "_material_lambda", c.materials[c.bodies[b].material].lambda_s, "W/(m K)");
   }
   H5Gclose(g);
+}
+std::string frame_name(std::size_t k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06zu", k);
+  return name;
+}
+}  // namespace
+
+template <int D> RunWriter<D>::RunWriter(const std::string& dir, const std::string& stem, const Case<D>& c)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->dir = dir;
+  impl_->stem = stem;
+  std::filesystem::create_directories(dir);
+  impl_->file = checked(H5Fcreate(impl_->part(".h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                        "create " + impl_->part(".h5").string());
+  write_case(impl_->file, c);
   impl_->fields = checked(H5Gcreate2(impl_->file, "fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group fields");
 }
+
+template <int D>
+RunWriter<D>::RunWriter(const std::string& dir, const std::string& stem, const Case<D>& c, const WriterState& resume)
+    : impl_(std::make_unique<Impl>()) {
+  auto& m = *impl_;
+  m.dir = dir;
+  m.stem = stem;
+  namespace fs = std::filesystem;
+  if (!fs::exists(m.part(".h5")) && fs::exists(m.final(".h5"))) fs::rename(m.final(".h5"), m.part(".h5"));
+  m.file = fs::exists(m.part(".h5")) ? H5Fopen(m.part(".h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT) : -1;
+  m.rows = resume.rows;
+  if (m.file >= 0 && H5Lexists(m.file, "fields", H5P_DEFAULT) > 0) {
+    m.fields = checked(H5Gopen2(m.file, "fields", H5P_DEFAULT), "open group fields");
+    if (H5Lexists(m.file, "observers", H5P_DEFAULT) > 0) H5Ldelete(m.file, "observers", H5P_DEFAULT);
+    for (std::size_t k = 0;; ++k) {  // snapshots written after the checkpoint are written again
+      const std::string name = frame_name(k);
+      if (H5Lexists(m.fields, name.c_str(), H5P_DEFAULT) <= 0) break;
+      if (k >= resume.frame_t.size()) H5Ldelete(m.fields, name.c_str(), H5P_DEFAULT);
+      else m.frames.push_back({resume.frame_t[k], static_cast<std::size_t>(resume.frame_n[k]), "/fields/" + name});
+    }
+    if (m.frames.size() < resume.frame_t.size())
+      m.notice = "of " + std::to_string(resume.frame_t.size()) + " field snapshots before the checkpoint, " +
+                 std::to_string(m.frames.size()) + " were found in " + m.part(".h5").string();
+    return;
+  }
+  if (m.file >= 0) H5Fclose(m.file);
+  if (fs::exists(m.part(".h5"))) {
+    fs::rename(m.part(".h5"), m.dir / (stem + ".h5.corrupt"));
+    m.notice = "the interrupted run's " + m.part(".h5").string() + " could not be opened; kept as " + stem +
+               ".h5.corrupt, field snapshots start again at the checkpoint";
+  } else {
+    m.notice = "no " + m.part(".h5").string() + " to continue; field snapshots start again at the checkpoint";
+  }
+  m.file = checked(H5Fcreate(m.part(".h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + m.part(".h5").string());
+  write_case(m.file, c);
+  m.fields = checked(H5Gcreate2(m.file, "fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group fields");
+}
+
+template <int D> WriterState RunWriter<D>::state() const {
+  WriterState s{impl_->rows, {}, {}};
+  for (const auto& f : impl_->frames) { s.frame_t.push_back(f.t); s.frame_n.push_back(static_cast<double>(f.n)); }
+  return s;
+}
+
+template <int D> void RunWriter<D>::flush() {
+  if (!impl_->closed) check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), "flush " + impl_->part(".h5").string());
+}
+
+template <int D> const std::string& RunWriter<D>::notice() const { return impl_->notice; }
 
 template <int D> RunWriter<D>::~RunWriter() {
   try { close(); } catch (...) {}  // a destructor must not throw; close() reports errors when called directly
@@ -168,9 +188,8 @@ template <int D> void RunWriter<D>::write_observers(const Snapshot<D>& s) { impl
 
 template <int D> void RunWriter<D>::write_fields(const Snapshot<D>& s) {
   write_observers(s);
-  char name[32];
-  std::snprintf(name, sizeof name, "%06zu", impl_->frames.size());
-  const hid_t g = checked(H5Gcreate2(impl_->fields, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "field group");
+  const std::string name = frame_name(impl_->frames.size());
+  const hid_t g = checked(H5Gcreate2(impl_->fields, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "field group");
   attribute(g, "t", s.t, "s");
   const hsize_t n = s.x.size();
   dataset(g, "x", H5T_NATIVE_DOUBLE, s.x.data()->data(), n, D);
@@ -182,6 +201,7 @@ template <int D> void RunWriter<D>::write_fields(const Snapshot<D>& s) {
   dataset(g, "kind", H5T_NATIVE_UINT8, reinterpret_cast<const std::uint8_t*>(s.kind.data()), n, 1);
   H5Gclose(g);
   impl_->frames.push_back({s.t, n, std::string("/fields/") + name});
+  flush();
 }
 
 template <int D> void RunWriter<D>::close() {

@@ -52,6 +52,7 @@ public:
   const Vec<D>& origin() const { return origin_; }
 
   double radius() const { return radius_; }
+  const std::vector<Vec<D>>& reference() const { return x0_; }  // positions of the last build
   std::size_t builds() const { return builds_; }
 
   // Rebuilds the candidate lists when a particle has moved more than skin/2 since the last build.

@@ -5,6 +5,8 @@ module;
 #include <cmath>
 #include <coroutine>
 #include <limits>
+#include <optional>
+#include <type_traits>
 #include <span>
 #include <string>
 #include <vector>
@@ -61,57 +63,65 @@ template <int D> std::vector<std::uint8_t> detached_particles(const Solver<D>& s
   return reached;
 }
 
-template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o) {
+template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::type_identity_t<std::optional<Checkpoint<D>>> resume) {
   require(o.t_end > 0.0 && std::isfinite(o.t_end), "t_end", o.t_end, "> 0 s");
   require(o.every >= 0.0, "every", o.every, ">= 0 s");
-  Solver<D> solver(make_setup(c));
-  const auto& P = solver.particles();
+  SolverSetup<D> setup = make_setup(c);
   // the domain: the initial bounding box grown by its own size on every side
-  Vec<D> lo = P.x[0], hi = P.x[0];
-  for (const auto& x : P.x) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+  Vec<D> lo = setup.particles.x[0], hi = lo;
+  for (const auto& x : setup.particles.x) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
   const Vec<D> grow = Vec<D>::Constant(std::max((hi - lo).maxCoeff(), c.dx));
   lo -= grow; hi += grow;
+  StepperState st;
+  if (resume) {
+    require(resume->particles.size() == setup.particles.size(), "checkpoint particles", resume->particles.size(),
+            "equal to the case's " + std::to_string(setup.particles.size()) + " (a checkpoint of another case?)");
+    setup.particles = std::move(resume->particles);
+    st = std::move(resume->stepper);
+  }
+  Solver<D> solver = resume ? Solver<D>(std::move(setup), resume->solver) : Solver<D>(std::move(setup));
+  const auto& P = solver.particles();
 
   Snapshot<D> snap;
-  Stage stage = Stage::flow;
-  double ke_peak = 0.0, icing_time = std::numeric_limits<double>::quiet_NaN(), dt_first = 0.0;
   const bool heat_stage = o.heat_stage && c.model.heat;
-  std::vector<std::uint8_t> detached;  // set when the heat stage starts
   auto fill = [&] {
-    snap.t = solver.time(); snap.dt = solver.dt(); snap.step = solver.steps(); snap.stage = stage;
+    snap.t = solver.time(); snap.dt = solver.dt(); snap.step = solver.steps(); snap.stage = st.stage;
     snap.x = P.x; snap.v = P.v; snap.rho = P.rho; snap.p = P.p; snap.T = P.T; snap.phi = P.phi; snap.kind = P.kind;
-    snap.obs = observe(P, c.reference, c.dx, detached.empty() ? nullptr : &detached);
+    snap.obs = observe(P, c.reference, c.dx, st.detached.empty() ? nullptr : &st.detached);
     snap.obs.heat_to_wall = solver.heat_to_held();
-    snap.obs.icing_time = icing_time;
+    snap.obs.icing_time = st.icing_time;
     snap.solver = &solver;
+    snap.stepper = &st;
     return snap.obs;
   };
   Observables obs = fill();
-  ke_peak = obs.kinetic_energy;
-  co_yield snap;
-  double next_output = o.every;
+  if (!resume) {
+    st.ke_peak = obs.kinetic_energy;
+    st.next_output = o.every;
+    co_yield snap;
+  }
   while (solver.time() < o.t_end && solver.steps() < o.max_steps) {
-    if (stage == Stage::flow && heat_stage &&
-        ((solver.time() >= o.settle_after && obs.kinetic_energy <= o.settle_fraction * ke_peak) ||
+    if (st.stage == Stage::flow && heat_stage &&
+        ((solver.time() >= o.settle_after && obs.kinetic_energy <= o.settle_fraction * st.ke_peak) ||
          solver.time() >= o.flow_until)) {
-      stage = Stage::heat;
+      st.stage = Stage::heat;
       bool any_wall = false;
       for (auto k : P.kind) any_wall = any_wall || k == Kind::wall;
-      if (any_wall) detached = detached_particles(solver);
+      if (any_wall) st.detached = detached_particles(solver);
     }
-    if (stage == Stage::flow) solver.step();
+    if (st.stage == Stage::flow) solver.step();
     else if (o.heat_scheme == HeatScheme::implicit) solver.step_heat_implicit(o.implicit);
     else solver.step_heat_only();
-    if (dt_first == 0.0) dt_first = solver.dt();
-    check_health(solver, stage == Stage::flow ? dt_first : 0.0, o, lo, hi);
-    obs = observe(P, c.reference, c.dx, detached.empty() ? nullptr : &detached);
-    ke_peak = std::max(ke_peak, obs.kinetic_energy);
-    if (std::isnan(icing_time) && obs.frozen_fraction >= o.icing_threshold) icing_time = solver.time();
+    if (st.dt_first == 0.0) st.dt_first = solver.dt();
+    check_health(solver, st.stage == Stage::flow ? st.dt_first : 0.0, o, lo, hi);
+    obs = observe(P, c.reference, c.dx, st.detached.empty() ? nullptr : &st.detached);
+    st.ke_peak = std::max(st.ke_peak, obs.kinetic_energy);
+    if (std::isnan(st.icing_time) && obs.frozen_fraction >= o.icing_threshold) st.icing_time = solver.time();
     const bool stop = obs.frozen_fraction >= o.stop_frozen_fraction;
-    const bool due = o.every <= 0.0 || solver.time() >= next_output - 1e-12 * o.t_end ||
+    const bool due = o.every <= 0.0 || solver.time() >= st.next_output - 1e-12 * o.t_end ||
                      (o.every_steps > 0 && solver.steps() % o.every_steps == 0) || stop || solver.time() >= o.t_end;
     if (due) {
-      while (next_output <= solver.time()) next_output += o.every > 0.0 ? o.every : o.t_end;
+      while (st.next_output <= solver.time()) st.next_output += o.every > 0.0 ? o.every : o.t_end;
       fill();
       co_yield snap;
     }
@@ -119,8 +129,8 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o) {
   }
 }
 
-template Generator<Snapshot<2>> simulate<2>(Case<2>, RunOptions);
-template Generator<Snapshot<3>> simulate<3>(Case<3>, RunOptions);
+template Generator<Snapshot<2>> simulate<2>(Case<2>, RunOptions, std::optional<Checkpoint<2>>);
+template Generator<Snapshot<3>> simulate<3>(Case<3>, RunOptions, std::optional<Checkpoint<3>>);
 template void check_health<2>(const Solver<2>&, double, const RunOptions&, const Vec<2>&, const Vec<2>&);
 template void check_health<3>(const Solver<3>&, double, const RunOptions&, const Vec<3>&, const Vec<3>&);
 

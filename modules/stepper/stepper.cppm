@@ -3,8 +3,12 @@
 module;
 #include <coroutine>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
+#include <optional>
+#include <type_traits>
 #include <span>
+#include <vector>
 export module rime.stepper;
 export import :generator;
 export import rime.observe;
@@ -40,6 +44,20 @@ struct RunOptions {
   double density_band = 0.5;
 };
 
+// The stepper's own state between steps.
+struct StepperState {
+  Stage stage = Stage::flow;
+  double ke_peak = 0.0, icing_time = std::numeric_limits<double>::quiet_NaN(), dt_first = 0.0, next_output = 0.0;
+  std::vector<std::uint8_t> detached;  // set when the heat stage starts
+};
+
+// A complete state to resume a run from: simulate(case, options, checkpoint) continues bit for bit.
+template <int D> struct Checkpoint {
+  Particles<D> particles;
+  SolverState<D> solver;
+  StepperState stepper;
+};
+
 // A view of the live state: the spans point into the solver's particle arrays (no copies) and are
 // valid until the generator resumes.
 template <int D> struct Snapshot {
@@ -51,11 +69,17 @@ template <int D> struct Snapshot {
   std::span<const Kind> kind;
   Observables obs;
   const Solver<D>* solver = nullptr;
+  const StepperState* stepper = nullptr;
+  // A copy of the whole state, to save and resume from.
+  Checkpoint<D> checkpoint() const { return {solver->particles(), solver->state(), *stepper}; }
 };
 
 // Steps the case until t_end, a stop condition, or the caller's break; throws InstabilityError with
 // the cause, step, time and particle when the state becomes unphysical.
-template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions options);
+// With `resume`, the run continues from that checkpoint (taken from a run of the same case and
+// options) without yielding the checkpoint's own snapshot again.
+template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions options,
+                                                  std::type_identity_t<std::optional<Checkpoint<D>>> resume = {});
 
 // Checks one step's state: finite fields, density band, particles inside the domain, dt collapse.
 template <int D> void check_health(const Solver<D>& s, double dt_first, const RunOptions& o, const Vec<D>& lo,

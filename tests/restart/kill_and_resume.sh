@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# A run killed with SIGKILL at an arbitrary step, and one stopped with SIGTERM, are resumed; both must
+# end with output bitwise identical to the uninterrupted run's (h5diff compares every dataset exactly).
+# usage: kill_and_resume.sh RIME_EXECUTABLE WORK_DIR
+set -euo pipefail
+rime=$1
+work=$2
+rm -rf "$work"
+mkdir -p "$work"
+args=(run --case hu --resolution 6 --t-end 10 --checkpoint-steps 100 --quiet)
+
+"$rime" "${args[@]}" --out "$work/whole" > /dev/null
+
+interrupt() {  # signal, directory: start a run, wait for its first checkpoint, then signal it a random moment later
+  local signal=$1 dir=$2
+  "$rime" "${args[@]}" --out "$dir" > /dev/null 2>&1 &
+  local pid=$!
+  while [ ! -f "$dir/checkpoint.h5" ]; do sleep 0.02; done
+  sleep "0.$((RANDOM % 90 + 10))"
+  kill -s "$signal" "$pid" || { echo "the run ended before SIG$signal"; exit 1; }
+  local rc=0
+  wait "$pid" || rc=$?
+  echo "SIG$signal: exit code $rc"
+  if [ "$signal" = TERM ]; then
+    [ "$rc" = 143 ] || { echo "expected exit code 143 after SIGTERM"; exit 1; }
+    h5dump -H "$dir/run.h5" > /dev/null || { echo "output not closed cleanly after SIGTERM"; exit 1; }
+  else
+    [ "$rc" = 137 ] || { echo "expected exit code 137 after SIGKILL"; exit 1; }
+    [ ! -f "$dir/run.h5" ] || { echo "the run completed before SIGKILL"; exit 1; }
+  fi
+}
+
+for signal in KILL TERM; do
+  dir="$work/$signal"
+  interrupt "$signal" "$dir"
+  "$rime" run --resume "$dir" > /dev/null
+  h5diff "$work/whole/run.h5" "$dir/run.h5"
+  cmp "$work/whole/run.csv" "$dir/run.csv"
+  cmp "$work/whole/run.xmf" "$dir/run.xmf"
+  echo "SIG$signal then --resume: output identical to the uninterrupted run"
+done

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: MIT
+// Checkpoint and resume: a run resumed from a checkpoint file ends bit for bit where the
+// uninterrupted run ends, from the flow stage and from the implicit heat stage.
+#include <catch2/catch_test_macros.hpp>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+import rime;
+
+using namespace rime;
+
+namespace {
+struct Final {
+  std::vector<Vec<2>> x, v;
+  std::vector<double> rho, e, p, T, phi;
+  std::vector<Kind> kind;
+  double t = 0.0, heat = 0.0;
+  long step = 0;
+  bool operator==(const Final&) const = default;
+};
+
+Case<2> small_case() {
+  DropletImpact d = hu_case(2.0, 6);
+  d.wall_model = WallModel::conducting;
+  return droplet_on_wall<2>(d);
+}
+RunOptions options() {
+  RunOptions o;
+  o.t_end = 0.05;
+  o.flow_until = 3e-4;
+  return o;
+}
+
+// Runs to the end; saves checkpoints at the given steps.
+Final run(std::optional<Checkpoint<2>> from, const std::vector<std::pair<long, std::string>>& saves = {}) {
+  Final f;
+  for (const auto& s : simulate(small_case(), options(), std::move(from))) {
+    for (const auto& [step, path] : saves)
+      if (s.step == step) save_checkpoint(path, s.checkpoint());
+    const auto& P = s.solver->particles();
+    f = {P.x, P.v, P.rho, P.e, P.p, P.T, P.phi, P.kind, s.t, s.obs.heat_to_wall, s.step};
+  }
+  return f;
+}
+}  // namespace
+
+TEST_CASE("a run resumed from a checkpoint ends bit-identical to the uninterrupted run", "[restart]") {
+  const auto dir = std::filesystem::temp_directory_path() / "rime_test_restart";
+  std::filesystem::create_directories(dir);
+  const std::string flow = (dir / "flow.h5").string(), heat = (dir / "heat.h5").string();
+  const Final whole = run(std::nullopt, {{60, flow}, {108, heat}});
+  REQUIRE(whole.step > 112);
+  const Checkpoint<2> at_flow = load_checkpoint<2>(flow), at_heat = load_checkpoint<2>(heat);
+  REQUIRE(at_flow.stepper.stage == Stage::flow);
+  REQUIRE(at_heat.stepper.stage == Stage::heat);
+  CHECK(run(at_flow) == whole);
+  CHECK(run(at_heat) == whole);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a checkpoint of another case or dimension is refused with a message", "[restart][input]") {
+  const auto dir = std::filesystem::temp_directory_path() / "rime_test_restart_bad";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "c.h5").string();
+  run(std::nullopt, {{5, path}});
+  Checkpoint<2> c = load_checkpoint<2>(path);
+  DropletImpact other = hu_case(2.0, 8);
+  RunOptions o = options();
+  auto resumed = [&] { for (const auto& s : simulate(droplet_on_wall<2>(other), o, c)) (void)s; };
+  CHECK_THROWS_AS(resumed(), InputError);
+  CHECK_THROWS_AS(load_checkpoint<3>(path), InputError);
+  CHECK_THROWS_AS(load_checkpoint<2>((dir / "missing.h5").string()), InputError);
+  std::filesystem::remove_all(dir);
+}
