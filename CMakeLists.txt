@@ -8,6 +8,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)          # one -std on every BMI and importer
 option(RIME_BUILD_TESTS "Build the Catch2 tests" ON)
 option(RIME_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(RIME_BUILD_APPS "Build the rime command-line app" ON)
+option(RIME_BUILD_FUZZ "Build the libFuzzer target of the case-file parser (needs -fsanitize=fuzzer-no-link everywhere)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)

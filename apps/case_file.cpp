@@ -3,9 +3,11 @@
 // the checks are ours, because toml++'s value_or silently falls back to the default on a type mismatch.
 #include <toml++/toml.h>
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
+#include <string_view>
 import rime;
 
 namespace rime::app {
@@ -32,6 +34,12 @@ double number(const std::string& path, const toml::table& t, const std::string& 
   return v;
 }
 
+int whole(const std::string& path, const toml::table& t, const std::string& section, const std::string& key, double lo, double hi) {
+  const double v = number(path, t, section, key, lo, hi);
+  if (v != std::floor(v)) throw InputError(where(path, *t.get(key)) + ": " + section + "." + key + " must be a whole number");
+  return static_cast<int>(v);
+}
+
 std::string text(const std::string& path, const toml::table& t, const std::string& section, const std::string& key,
                  const std::set<std::string>& allowed) {
   const toml::node& n = *t.get(key);
@@ -50,13 +58,51 @@ void known_keys(const std::string& path, const toml::table& t, const std::string
     if (!keys.count(std::string(k.str())))
       throw InputError(where(path, v) + ": unknown key " + (section.empty() ? "" : section + ".") + std::string(k.str()));
 }
+// toml++ 3.3.0 (Debian 12) reaches __builtin_unreachable on some non-ASCII input outside comments
+// (upstream issues 190 and 295, fixed in 2026; found here by tests/fuzz). Case files need no non-ASCII
+// outside comments, so it is refused there with its position, and blanked inside comments.
+std::string ascii_outside_comments(std::string_view in, const std::string& path) {
+  std::string out(in);
+  if (out.starts_with("\xEF\xBB\xBF")) out.replace(0, 3, "   ");  // a UTF-8 byte-order mark
+  enum { code, comment, basic, literal, basic3, literal3 } state = code;
+  int line = 1, column = 0;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const char ch = out[k];
+    ++column;
+    if (ch == '\n') { ++line; column = 0; if (state == comment || state == basic || state == literal) state = code; continue; }
+    auto ahead = [&](std::string_view w) { return std::string_view(out).substr(k).starts_with(w); };
+    auto skip_escaped = [&] {  // the character after a backslash, unless it needs the checks above
+      if (k + 1 < out.size() && out[k + 1] != '\n' && static_cast<unsigned char>(out[k + 1]) < 0x80) { ++k; ++column; }
+    };
+    if (static_cast<unsigned char>(ch) >= 0x80) {
+      if (state == comment) { out[k] = ' '; continue; }
+      throw InputError(path + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                       ": a non-ASCII character outside a comment (case files are ASCII)");
+    }
+    switch (state) {
+      case code:
+        if (ch == '#') state = comment;
+        else if (ahead("\"\"\"")) { state = basic3; k += 2; column += 2; }
+        else if (ahead("'''")) { state = literal3; k += 2; column += 2; }
+        else if (ch == '"') state = basic;
+        else if (ch == '\'') state = literal;
+        break;
+      case basic: if (ch == '\\') skip_escaped(); else if (ch == '"') state = code; break;
+      case literal: if (ch == '\'') state = code; break;
+      case basic3: if (ch == '\\') skip_escaped(); else if (ahead("\"\"\"")) { state = code; k += 2; column += 2; } break;
+      case literal3: if (ahead("'''")) { state = code; k += 2; column += 2; } break;
+      case comment: break;
+    }
+  }
+  return out;
+}
 }  // namespace
 
-// Applies the keys of a case file to `d`; throws InputError naming the file, key, value and range.
-void apply_case_file(const std::string& path, DropletImpact& d) {
+// Applies the keys of a case file's text to `d`; throws InputError naming the source, key, value and range.
+void apply_case_text(std::string_view content, const std::string& path, DropletImpact& d) {
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(ascii_outside_comments(content, path), path);
   } catch (const toml::parse_error& e) {
     std::ostringstream s;
     s << path << ':' << e.source().begin.line << ':' << e.source().begin.column << ": " << e.description();
@@ -66,13 +112,23 @@ void apply_case_file(const std::string& path, DropletImpact& d) {
   for (const auto& [k, v] : root)
     if (!v.is_table()) throw InputError(where(path, v) + ": " + std::string(k.str()) + " must be a table ([" + std::string(k.str()) + "])");
   if (auto* t = root["droplet"].as_table()) {
-    known_keys(path, *t, "droplet", {"radius", "speed", "temperature"});
+    known_keys(path, *t, "droplet", {"radius", "speed", "temperature", "viscosity", "reynolds"});
     if (t->contains("radius")) d.radius = number(path, *t, "droplet", "radius", 0.0, 0.01, true);
     if (t->contains("speed")) d.speed = number(path, *t, "droplet", "speed", 0.0, 50.0, false, true);
     if (t->contains("temperature")) d.droplet_temperature = number(path, *t, "droplet", "temperature", 0.5, 100.0, false, true);
+    if (t->contains("viscosity") && t->contains("reynolds")) throw InputError(path + ": give droplet.viscosity or droplet.reynolds, not both");
+    if (t->contains("viscosity")) d.viscosity = number(path, *t, "droplet", "viscosity", 0.0, 10.0, true);
+    if (t->contains("reynolds")) {  // Re = rho v D / mu sets the viscosity
+      const double Re = number(path, *t, "droplet", "reynolds", 0.0, 1e6, true);
+      if (!(d.speed > 0.0)) throw InputError(path + ": droplet.reynolds needs droplet.speed > 0");
+      d.viscosity = water().rho * d.speed * 2.0 * d.radius / Re;
+      if (d.viscosity > 10.0) throw InputError(where(path, *t->get("reynolds")) + ": droplet.reynolds = " + std::to_string(Re) + " gives a viscosity above 10 Pa s");
+    }
   }
   if (auto* t = root["wall"].as_table()) {
-    known_keys(path, *t, "wall", {"material", "temperature", "model"});
+    known_keys(path, *t, "wall", {"material", "temperature", "model", "width", "layers"});
+    if (t->contains("width")) d.wall_width = number(path, *t, "wall", "width", 2.0, 100.0);
+    if (t->contains("layers")) d.wall_layers = whole(path, *t, "wall", "layers", 1.0, 100.0);
     if (t->contains("material")) d.wall_material = text(path, *t, "wall", "material", {"aluminium", "copper"}) == "copper" ? copper() : aluminium();
     if (t->contains("temperature")) d.wall_temperature = number(path, *t, "wall", "temperature", -150.0, 0.0, false, true);
     if (t->contains("model"))
@@ -86,13 +142,19 @@ void apply_case_file(const std::string& path, DropletImpact& d) {
     if (t->contains("contact_angle")) d.contact_angle_deg = number(path, *t, "surface", "contact_angle", 0.0, 180.0, true, true);
   }
   if (auto* t = root["numerics"].as_table()) {
-    known_keys(path, *t, "numerics", {"resolution"});
-    if (t->contains("resolution")) {
-      const double r = number(path, *t, "numerics", "resolution", 4.0, 400.0);
-      if (r != std::floor(r)) throw InputError(where(path, *t->get("resolution")) + ": numerics.resolution must be a whole number");
-      d.cells = static_cast<int>(r);
-    }
+    known_keys(path, *t, "numerics", {"resolution", "sound_speed", "gap"});
+    if (t->contains("resolution")) d.cells = whole(path, *t, "numerics", "resolution", 4.0, 400.0);
+    if (t->contains("sound_speed")) d.sound_speed = number(path, *t, "numerics", "sound_speed", 0.0, 1e4);
+    if (t->contains("gap")) d.gap = number(path, *t, "numerics", "gap", 0.0, 100.0);
   }
+}
+
+void apply_case_file(const std::string& path, DropletImpact& d) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot be read");
+  std::ostringstream content;
+  content << in.rdbuf();
+  apply_case_text(content.str(), path, d);
 }
 
 }  // namespace rime::app

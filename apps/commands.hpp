@@ -37,6 +37,8 @@ struct RunSummary {
   double beta_max = 0.0, extent_max = 0.0, icing_time = 0.0, final_frozen = 0.0, wall_seconds = 0.0;
   long steps = 0, particles = 0, checkpoints = 0;
   int interrupted = 0;              // the signal that stopped the run, 0 if none
+  double output_seconds = 0.0;      // writing HDF5, CSV, checkpoints and charts
+  double solver_seconds[7] = {};    // StepTimes: neighbours, wall, colour, normal, rates sweeps, update, heat solve
   std::string h5, xdmf, csv;
 };
 // `stop`: polled after every step; non-zero ends the run with a checkpoint (the signal number).

@@ -95,6 +95,7 @@ RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile st
     loop.beta_max = r.beta_max;
     loop.extent_max = r.extent_max;
     loop.wall_before = wall();
+    const Stopwatch watch(r.output_seconds);
     writer->flush();
     save_checkpoint(checkpoint_path, s.checkpoint(), {a.command, loop.values(), writer->state()});
     ++r.checkpoints;
@@ -107,6 +108,11 @@ RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile st
     r.final_frozen = s.obs.frozen_fraction;
     r.icing_time = s.obs.icing_time;
     const bool last = s.obs.frozen_fraction >= o.stop_frozen_fraction || s.t >= a.t_end;
+    const auto& times = s.solver->times();
+    const double solver_times[] = {times.neighbours, times.wall_sweep, times.colour_sweep, times.normal_sweep,
+                                   times.rates_sweep, times.update, times.heat_solve};
+    std::copy(std::begin(solver_times), std::end(solver_times), r.solver_seconds);
+    std::optional<Stopwatch> output_watch(std::in_place, r.output_seconds);
     if (s.stage == Stage::heat && loop.charted_heat_start == 0.0) {
       cloud_chart(s, a.out + "/" + stem + "_cloud_spread.svg", c.dx);
       loop.charted_heat_start = 1.0;
@@ -125,6 +131,7 @@ RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile st
       writer->write_observers(s);
       loop.next_row = s.t + row_interval;
     }
+    output_watch.reset();
     if (!a.quiet && (wall() >= next_print || last)) {
       const double progress = std::max(s.obs.frozen_fraction, s.stage == Stage::flow ? 0.0 : 0.01);
       const double eta = progress > 0.01 ? wall() * (1.0 - progress) / progress : std::numeric_limits<double>::quiet_NaN();
@@ -142,7 +149,10 @@ RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile st
       next_checkpoint = wall() + a.checkpoint_seconds;
     }
   }
-  writer->close();
+  {
+    const Stopwatch watch(r.output_seconds);
+    writer->close();
+  }
   r.wall_seconds = wall();
   r.h5 = writer->h5_path();
   r.xdmf = writer->xdmf_path();
@@ -151,6 +161,21 @@ RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile st
 }
 
 namespace {
+// LAMMPS-style: where the wall time of this process went.
+void print_performance(const RunSummary& r) {
+  const char* names[] = {"neighbour search", "wall sweep", "colour + correction sweep", "normal sweep", "rates sweep",
+                         "update (integrate, phase)", "implicit heat solve"};
+  double accounted = r.output_seconds;
+  fmt::print("\nperformance: {} steps, {:.1f} steps/s, {:.3e} particle-steps/s, {:.2f} s wall\n", r.steps,
+             r.wall_seconds > 0 ? r.steps / r.wall_seconds : 0.0, r.wall_seconds > 0 ? r.steps * double(r.particles) / r.wall_seconds : 0.0,
+             r.wall_seconds);
+  fmt::print("  {:<28} {:>10} {:>7}\n", "section", "time (s)", "share");
+  auto line = [&](const char* name, double t) { fmt::print("  {:<28} {:>10.3f} {:>6.1f}%\n", name, t, r.wall_seconds > 0 ? 100.0 * t / r.wall_seconds : 0.0); };
+  for (int k = 0; k < 7; ++k) { line(names[k], r.solver_seconds[k]); accounted += r.solver_seconds[k]; }
+  line("output (HDF5, CSV, charts)", r.output_seconds);
+  line("other (observers, checks)", std::max(0.0, r.wall_seconds - accounted));
+}
+
 // A signal handler may only set a flag of this type; the run loop polls it after every step.
 // It is the app's one global: nothing else is reachable from a handler.
 volatile std::sig_atomic_t received_signal = 0;
@@ -175,6 +200,7 @@ int run(const RunArgs& a) {
   fmt::print("  particles                    {}\n", r.particles);
   fmt::print("  wall time                    {:.2f} s\n", r.wall_seconds);
   fmt::print("  particle-steps per second    {:.3e}\n", r.wall_seconds > 0 ? r.steps * double(r.particles) / r.wall_seconds : 0.0);
+  print_performance(r);
   fmt::print("  output                       {}\n                               {}\n                               {}\n", r.h5, r.xdmf, r.csv);
   return 0;
 }

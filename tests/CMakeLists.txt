@@ -5,15 +5,26 @@ include(Catch)
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(rime_unit ${unit_sources})
 target_link_libraries(rime_unit PRIVATE rime Catch2::Catch2WithMain HDF5::HDF5 rime_warnings)
-catch_discover_tests(rime_unit ADD_TAGS_AS_LABELS WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  PROPERTIES ENVIRONMENT "RIME_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+# Labels by Catch2 tag group (Catch2 3.7's catch_discover_tests has no ADD_TAGS_AS_LABELS): "unit" for
+# the fast tests, "verification" for the model's verification cases; the asan preset runs "unit".
+catch_discover_tests(rime_unit TEST_SPEC "~[verification]" WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES LABELS unit ENVIRONMENT "RIME_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+catch_discover_tests(rime_unit TEST_SPEC "[verification]" WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES LABELS verification ENVIRONMENT "RIME_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 
 file(GLOB acceptance_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/acceptance/*.cpp)
 if(acceptance_sources)
   add_executable(rime_acceptance ${acceptance_sources})
   target_link_libraries(rime_acceptance PRIVATE rime Catch2::Catch2WithMain rime_warnings)
   target_compile_definitions(rime_acceptance PRIVATE RIME_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-  catch_discover_tests(rime_acceptance ADD_TAGS_AS_LABELS WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  catch_discover_tests(rime_acceptance WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS acceptance)
+endif()
+
+# The app's case-file parser.
+if(RIME_BUILD_APPS)
+  add_executable(rime_app_tests app/test_case_file.cpp)
+  target_link_libraries(rime_app_tests PRIVATE rime_case_file Catch2::Catch2WithMain rime_warnings)
+  catch_discover_tests(rime_app_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS unit)
 endif()
 
 # Install into a scratch prefix, build tests/consumer against it with find_package(rime), run it.
@@ -26,5 +37,19 @@ set_tests_properties(consumer_of_installed_package PROPERTIES LABELS "install" T
 if(RIME_BUILD_APPS)
   add_test(NAME restart_kill_and_resume
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/kill_and_resume.sh $<TARGET_FILE:rime_app> ${CMAKE_CURRENT_BINARY_DIR}/kill_and_resume)
-  set_tests_properties(restart_kill_and_resume PROPERTIES LABELS "restart" TIMEOUT 300)
+  set_tests_properties(restart_kill_and_resume PROPERTIES LABELS "app-restart" TIMEOUT 300)
+endif()
+
+# libFuzzer on the case-file parser (asan preset: the whole library carries -fsanitize=fuzzer-no-link),
+# seeded from the shipped cases, for a bounded time.
+if(RIME_BUILD_FUZZ AND RIME_BUILD_APPS)
+  add_executable(rime_fuzz_case_file fuzz/fuzz_case_file.cpp)
+  target_link_libraries(rime_fuzz_case_file PRIVATE rime_case_file)
+  target_link_options(rime_fuzz_case_file PRIVATE -fsanitize=fuzzer)
+  set(RIME_FUZZ_SECONDS 60 CACHE STRING "how long CI fuzzes the case-file parser, s")
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
+  add_test(NAME fuzz_case_file
+    COMMAND rime_fuzz_case_file -max_total_time=${RIME_FUZZ_SECONDS} -timeout=10 -print_final_stats=1
+            ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+  set_tests_properties(fuzz_case_file PROPERTIES LABELS "fuzz" TIMEOUT 600)
 endif()

@@ -22,6 +22,8 @@ struct DropletImpact {
   WallModel wall_model = WallModel::isothermal;
   double contact_angle_deg = 60.0;  // the paper's Chen case
   double sigma = 0.072;             // N/m
+  double viscosity = 1.0e-3;        // mu of the liquid, Pa s
+  double sound_speed = 0.0;         // m/s; 0: the default rule (default_sound_speed)
   int cells = 20;                   // R_d / dx
   double wall_width = 20.0;         // in R_d (2-D drops spread past 6 R_d at 2 m/s)
   int wall_layers = 0;              // 0: enough for a full kernel support
@@ -44,7 +46,11 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   c.sigma = d.sigma;
   c.contact_angle_deg = d.contact_angle_deg;
   c.model.heat = d.heat;
+  require(d.viscosity > 0.0 && d.viscosity <= 10.0, "viscosity", d.viscosity, "(0, 10] Pa s");
+  require(d.sound_speed >= 0.0 && d.sound_speed <= 1e4, "sound speed", d.sound_speed, "[0, 1e4] m/s (0: default rule)");
   c.materials = {water(), d.wall_material};
+  c.materials[0].mu = d.viscosity;
+  c.sound_speed = d.sound_speed;
   const int layers = d.wall_layers > 0 ? d.wall_layers : wall_layers(Gaussian<D>{c.model.h_over_dx * c.dx}.support(), c.dx);
   Body<D> drop{Ball<D>{up<D>() * (d.radius + d.gap * c.dx), d.radius}, Kind::fluid, 0, up<D>() * -d.speed, d.droplet_temperature};
   Body<D> wall{wall_slab<D>(d.wall_width * d.radius, 0.0, layers, c.dx), Kind::wall, 1, Vec<D>::Zero(), d.wall_temperature,

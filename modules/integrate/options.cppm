@@ -2,6 +2,7 @@
 // rime.integrate:options: the model options a scheme is built from, and the time-step bounds.
 module;
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 export module rime.integrate:options;
@@ -38,6 +39,26 @@ struct ModelOptions {
   bool work_terms = true;            // pressure work and viscous heating of eq. 6
   TimeStepCoefficients dt_coefficients{};
   double dt_fixed = 0.0;             // > 0: use this step instead of the stable bound
+};
+
+// Wall time spent in each part of the steps so far, s: the performance summary at the end of a run.
+struct StepTimes {
+  double neighbours = 0.0, wall_sweep = 0.0, colour_sweep = 0.0, normal_sweep = 0.0, rates_sweep = 0.0, update = 0.0,
+         heat_solve = 0.0;
+  double total() const { return neighbours + wall_sweep + colour_sweep + normal_sweep + rates_sweep + update + heat_solve; }
+};
+
+// Adds the wall time of its scope to a StepTimes entry.
+class Stopwatch {
+public:
+  explicit Stopwatch(double& into) : into_(into), start_(std::chrono::steady_clock::now()) {}
+  ~Stopwatch() { into_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  Stopwatch(const Stopwatch&) = delete;
+  Stopwatch& operator=(const Stopwatch&) = delete;
+
+private:
+  double& into_;
+  std::chrono::steady_clock::time_point start_;
 };
 
 struct TimeStepBounds {

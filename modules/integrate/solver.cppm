@@ -3,6 +3,7 @@
 // predictor-corrector of eq. 35-36 (completed as the midpoint rule: q^{n+1} = 2 qbar^{n+1/2} - q^n).
 module;
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 #include <tuple>
@@ -58,6 +59,7 @@ public:
   // the options' bounds on the change of liquid fraction and temperature, and may be rejected and halved.
   void step_heat_implicit(const ImplicitHeatOptions& options);
   const ImplicitSolve& last_solve() const { return solve_; }
+  const StepTimes& times() const { return times_; }
 
   double time() const { return t_; }
   long steps() const { return n_; }
@@ -83,7 +85,10 @@ private:
   void colour_sweep();
   void normal_sweep();
   template <class Interface> void rates_sweep(bool flow);
-  void thermo_update() { if (S_.options.heat) update_thermodynamic_state(P_, S_.materials, aux_.lambda, lambda_ice_); }
+  void thermo_update() {
+    const Stopwatch watch(times_.update);
+    if (S_.options.heat) update_thermodynamic_state(P_, S_.materials, aux_.lambda, lambda_ice_);
+  }
   TimeStepBounds stable_bounds(bool flow) const;
   void advance(double dt, bool flow);
 
@@ -100,6 +105,7 @@ private:
   std::vector<Vec<D>> x0_, v0_;
   std::vector<double> rho0_, e0_;
   ImplicitSolve solve_{};
+  StepTimes times_{};
   bool pairs_fresh_ = false;  // pair cache valid for the current positions (heat stage)
   double heat_rate_to_held_ = 0.0, heat_to_held_ = 0.0;
   double t_ = 0.0, dt_ = 0.0;
@@ -155,15 +161,17 @@ template <int D> void Solver<D>::evaluate(bool flow) {
     if (P_.kind[i] == Kind::fluid) P_.p[i] = equation_of_state(P_.rho[i], k.rho0, k.c0);
   });
   if (flow || !pairs_fresh_) {  // in the heat stage nothing moves: the pair cache stays valid
+    const Stopwatch watch(times_.neighbours);
     search_.update(P_.x);
     std::visit([&](const auto& kern) { search_.refresh(P_.x, kern, pairs_); }, kernel_);
     pairs_fresh_ = !flow;
   }
   if (flow) {
-    solid_sweep();
-    colour_sweep();
-    if (k.sigma > 0.0) normal_sweep();
+    { const Stopwatch watch(times_.wall_sweep); solid_sweep(); }
+    { const Stopwatch watch(times_.colour_sweep); colour_sweep(); }
+    if (k.sigma > 0.0) { const Stopwatch watch(times_.normal_sweep); normal_sweep(); }
   }
+  const Stopwatch watch(times_.rates_sweep);
   if (S_.options.interface == InterfaceConductance::harmonic) rates_sweep<HarmonicInterface>(flow);
   else rates_sweep<ArithmeticInterface>(flow);
 }
@@ -300,6 +308,7 @@ template <int D> TimeStepBounds Solver<D>::stable_bounds(bool flow) const {
 
 // q = q0 + dt * rate for the integrated fields.
 template <int D> void Solver<D>::advance(double dt, bool flow) {
+  const Stopwatch watch(times_.update);
   const bool heat = S_.options.heat;
   for_each_particle(P_.size(), [&](std::size_t i) {
     if (flow && P_.kind[i] == Kind::fluid) {
@@ -352,8 +361,10 @@ template <int D> void Solver<D>::step_heat_implicit(const ImplicitHeatOptions& o
   const bool harmonic = S_.options.interface == InterfaceConductance::harmonic;
   for (int attempt = 0;; ++attempt) {
     const double dt = std::min(dt_heat_, o.max_dt);
+    const auto started = std::chrono::steady_clock::now();
     solve_ = harmonic ? backward_euler_enthalpy<D, HarmonicInterface>(P_, pairs_, S_.materials, lambda_ice_, S_.constants.h, dt, e0_, aux_.lambda, o)
                       : backward_euler_enthalpy<D, ArithmeticInterface>(P_, pairs_, S_.materials, lambda_ice_, S_.constants.h, dt, e0_, aux_.lambda, o);
+    times_.heat_solve += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     double dphi = 0.0, dT = 0.0;
     for (std::size_t i = 0; i < P_.size(); ++i) {
       dphi = std::max(dphi, std::abs(P_.phi[i] - phi0[i]));

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+// The TOML case format: every key reaches the case, and every mistake is an InputError that names it.
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/matchers/catch_matchers_string.hpp>
+#include <string>
+#include <string_view>
+import rime;
+
+namespace rime::app {
+void apply_case_text(std::string_view content, const std::string& source, DropletImpact& d);  // apps/case_file.cpp
+}
+
+using namespace rime;
+using Catch::Matchers::ContainsSubstring;
+
+namespace {
+DropletImpact parse(std::string_view text) {
+  DropletImpact d = hu_case(2.0, 10);
+  app::apply_case_text(text, "case.toml", d);
+  return d;
+}
+std::string error_of(std::string_view text) {
+  try {
+    parse(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST_CASE("every case-file key reaches the case", "[case-file]") {
+  const DropletImpact d = parse(R"(
+[droplet]
+radius = 1e-3
+speed = 1.5
+temperature = 10
+viscosity = 2e-3
+[wall]
+material = "copper"
+temperature = -30
+model = "conducting"
+width = 12
+layers = 6
+[surface]
+sigma = 0.05
+contact_angle = 75
+[numerics]
+resolution = 12
+sound_speed = 30
+gap = 0.5
+)");
+  CHECK(d.radius == 1e-3);
+  CHECK(d.speed == 1.5);
+  CHECK(d.droplet_temperature == 10.0);
+  CHECK(d.viscosity == 2e-3);
+  CHECK(d.wall_material.name == "copper");
+  CHECK(d.wall_temperature == -30.0);
+  CHECK(d.wall_model == WallModel::conducting);
+  CHECK(d.wall_width == 12.0);
+  CHECK(d.wall_layers == 6);
+  CHECK(d.sigma == 0.05);
+  CHECK(d.contact_angle_deg == 75.0);
+  CHECK(d.cells == 12);
+  CHECK(d.sound_speed == 30.0);
+  CHECK(d.gap == 0.5);
+}
+
+TEST_CASE("the dimensionless alternatives set sigma and mu", "[case-file]") {
+  const DropletImpact d = parse("[droplet]\nspeed = 2.0\nradius = 1.3e-3\nreynolds = 5200\n[surface]\nweber = 144.4\n");
+  CHECK(std::abs(water().rho * 2.0 * 2.6e-3 / d.viscosity - 5200.0) < 1e-9 * 5200.0);
+  CHECK(std::abs(water().rho * 4.0 * 2.6e-3 / d.sigma - 144.4) < 1e-9 * 144.4);
+}
+
+TEST_CASE("case-file mistakes name the file, line, key, value and range", "[case-file][input]") {
+  CHECK_THAT(error_of("[droplet]\nradius = -1\n"), ContainsSubstring("case.toml:2:10") && ContainsSubstring("droplet.radius") &&
+                                                       ContainsSubstring("out of range"));
+  CHECK_THAT(error_of("[droplet]\nspeed = \"fast\"\n"), ContainsSubstring("droplet.speed must be a number"));
+  CHECK_THAT(error_of("[droplet]\nsped = 2\n"), ContainsSubstring("unknown key droplet.sped"));
+  CHECK_THAT(error_of("[surface]\ncontact_angle = 180\n"), ContainsSubstring("surface.contact_angle"));
+  CHECK_THAT(error_of("[wall]\ntemperature = 5\n"), ContainsSubstring("wall.temperature"));
+  CHECK_THAT(error_of("[numerics]\nresolution = 10.5\n"), ContainsSubstring("whole number"));
+  CHECK_THAT(error_of("[surface]\nsigma = 0.07\nweber = 100\n"), ContainsSubstring("not both"));
+  CHECK_THAT(error_of("[droplet\n"), ContainsSubstring("case.toml:1"));
+  CHECK_THAT(error_of("droplet = 3\n"), ContainsSubstring("must be a table"));
+}
+
+TEST_CASE("non-ASCII text is refused outside comments and ignored inside them", "[case-file][input]") {
+  CHECK(parse("# 20 \xC2\xB0" "C, a degree sign in a comment\n[droplet]\ntemperature = 20 # \xC2\xB0" "C\n").droplet_temperature == 20.0);
+  CHECK_THAT(error_of("[wall]\nmaterial = \"alumini\xC2\xB5m\"\n"), ContainsSubstring("case.toml:2:20: a non-ASCII character"));
+  // the inputs the fuzzer found: toml++ 3.3.0 reached __builtin_unreachable on them
+  CHECK_THAT(error_of("\xEF\xBB\xBF\xEF\xBB\xB7u = 1\n"), ContainsSubstring("non-ASCII"));
+  CHECK_THAT(error_of("s = \"\"\"\\\n\xC2\xA7\"\"\"\n"), ContainsSubstring("non-ASCII"));
+}
