@@ -101,6 +101,13 @@ RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile st
     ++r.checkpoints;
   };
   for (const auto& s : simulate(c, o, std::move(resume))) {
+    if (!s.failure.empty()) {  // the run is unstable: keep its last good state for inspection
+      const Stopwatch watch(r.output_seconds);
+      writer->write_fields(s);
+      fmt::print(stderr, "rime: unstable; the last good state (step {}, t = {:.6e} s) is the last field snapshot of {}\n",
+                 s.step, s.t, writer->h5_path());
+      continue;  // the generator throws next
+    }
     r.beta_max = std::max(r.beta_max, s.obs.spreading);
     r.extent_max = std::max(r.extent_max, s.obs.extent);
     r.steps = s.step;

@@ -76,6 +76,9 @@ public:
   // Heat that has flowed into temperature-held particles (isothermal walls), J (per metre in 2-D).
   double heat_to_held() const { return heat_to_held_; }
 
+  // Puts back the state at the start of the last step (after an instability, to keep the last good state).
+  void undo_step();
+
   // Recomputes pressure, temperature and the kernel sums for the current state (for observers and tests).
   void evaluate(bool flow);
 
@@ -104,6 +107,8 @@ private:
   TimeStepBounds bounds_;
   std::vector<Vec<D>> x0_, v0_;
   std::vector<double> rho0_, e0_;
+  std::vector<Kind> kind0_;
+  bool last_step_flow_ = true;
   ImplicitSolve solve_{};
   StepTimes times_{};
   bool pairs_fresh_ = false;  // pair cache valid for the current positions (heat stage)
@@ -325,7 +330,8 @@ template <int D> void Solver<D>::advance(double dt, bool flow) {
 
 template <int D> void Solver<D>::step() {
   dt_ = S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.min();
-  x0_ = P_.x; v0_ = P_.v; rho0_ = P_.rho; e0_ = P_.e;
+  x0_ = P_.x; v0_ = P_.v; rho0_ = P_.rho; e0_ = P_.e; kind0_ = P_.kind;
+  last_step_flow_ = true;
   advance(0.5 * dt_, true);  // eq. 35
   thermo_update();
   evaluate(true);
@@ -338,9 +344,22 @@ template <int D> void Solver<D>::step() {
   evaluate(true);
 }
 
+template <int D> void Solver<D>::undo_step() {
+  if (n_ == 0 || kind0_.size() != P_.size()) return;
+  if (last_step_flow_) { P_.x = x0_; P_.v = v0_; P_.rho = rho0_; }
+  P_.e = e0_;
+  P_.kind = kind0_;
+  t_ -= dt_;
+  --n_;
+  thermo_update();
+  pairs_fresh_ = false;
+  evaluate(last_step_flow_);
+}
+
 template <int D> void Solver<D>::step_heat_only() {
   dt_ = S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.heat;
-  e0_ = P_.e;
+  e0_ = P_.e; kind0_ = P_.kind;
+  last_step_flow_ = false;
   advance(0.5 * dt_, false);
   thermo_update();
   evaluate(false);
@@ -356,7 +375,8 @@ template <int D> void Solver<D>::step_heat_only() {
 template <int D> void Solver<D>::step_heat_implicit(const ImplicitHeatOptions& o) {
   if (!S_.options.heat) return step_heat_only();
   if (dt_heat_ <= 0.0) dt_heat_ = bounds_.heat;
-  e0_ = P_.e;
+  e0_ = P_.e; kind0_ = P_.kind;
+  last_step_flow_ = false;
   const std::vector<double> T0 = P_.T, phi0 = P_.phi;
   const bool harmonic = S_.options.interface == InterfaceConductance::harmonic;
   for (int attempt = 0;; ++attempt) {

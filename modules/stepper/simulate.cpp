@@ -113,7 +113,19 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
     else if (o.heat_scheme == HeatScheme::implicit) solver.step_heat_implicit(o.implicit);
     else solver.step_heat_only();
     if (st.dt_first == 0.0) st.dt_first = solver.dt();
-    check_health(solver, st.stage == Stage::flow ? st.dt_first : 0.0, o, lo, hi);
+    std::string failure;  // co_yield may not appear in a handler
+    try {
+      check_health(solver, st.stage == Stage::flow ? st.dt_first : 0.0, o, lo, hi);
+    } catch (const InstabilityError& e) {
+      failure = e.what();
+    }
+    if (!failure.empty()) {
+      solver.undo_step();
+      fill();
+      snap.failure = failure;
+      co_yield snap;
+      throw InstabilityError(failure);
+    }
     obs = observe(P, c.reference, c.dx, st.detached.empty() ? nullptr : &st.detached);
     st.ke_peak = std::max(st.ke_peak, obs.kinetic_energy);
     if (std::isnan(st.icing_time) && obs.frozen_fraction >= o.icing_threshold) st.icing_time = solver.time();

@@ -8,6 +8,7 @@ module;
 #include <optional>
 #include <type_traits>
 #include <span>
+#include <string>
 #include <vector>
 export module rime.stepper;
 export import :generator;
@@ -70,6 +71,9 @@ template <int D> struct Snapshot {
   Observables obs;
   const Solver<D>* solver = nullptr;
   const StepperState* stepper = nullptr;
+  // Non-empty on the last snapshot of a run that became unstable: the cause; the fields are then the
+  // last good state (the start of the failing step), and the generator throws InstabilityError next.
+  std::string failure;
   // A copy of the whole state, to save and resume from.
   Checkpoint<D> checkpoint() const { return {solver->particles(), solver->state(), *stepper}; }
 };

@@ -2,6 +2,7 @@
 // Bad input and unstable runs stop with an error that names the problem and where.
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
+#include <cmath>
 #include <string>
 import rime;
 
@@ -49,4 +50,55 @@ TEST_CASE("a non-positive end time is refused", "[input]") {
   o.t_end = -1.0;
   auto run = [&] { for (const auto& s : simulate(c, o)) (void)s; };
   CHECK_THROWS_WITH(run(), ContainsSubstring("t_end"));
+}
+
+TEST_CASE("an unstable run yields its last good state before it throws", "[input][instability]") {
+  DropletImpact d = hu_case(2.0, 6);
+  d.heat = false;
+  Case<2> c = droplet_on_wall<2>(d);
+  c.sound_speed = 0.5;
+  RunOptions o;
+  o.t_end = 2e-3;
+  std::string failure;
+  double worst = 0.0;
+  long step = -1;
+  try {
+    for (const auto& s : simulate(c, o)) {
+      if (s.failure.empty()) { step = s.step; continue; }
+      failure = s.failure;
+      for (std::size_t i = 0; i < s.rho.size(); ++i)
+        if (s.kind[i] == Kind::fluid) worst = std::max(worst, std::abs(s.rho[i] / 1000.0 - 1.0));
+      CHECK(s.step == step);  // the state at the start of the failing step
+    }
+    FAIL("no InstabilityError");
+  } catch (const InstabilityError& e) {
+    CHECK(std::string(e.what()) == failure);
+  }
+  CHECK_THAT(failure, ContainsSubstring("density"));
+  CHECK(worst <= o.density_band);
+}
+
+namespace {
+// The detector on a state broken by hand: each cause is named with the field, particle and kind.
+std::string health_error(void (*spoil)(Particles<2>&), double dt_first = 0.0) {
+  Solver<2> s(make_setup(droplet_on_wall<2>(hu_case(2.0, 6))));
+  spoil(s.particles());
+  try {
+    check_health(s, dt_first, RunOptions{}, Vec<2>(-1.0, -1.0), Vec<2>(1.0, 1.0));
+  } catch (const InstabilityError& e) {
+    return e.what();
+  }
+  return "healthy";
+}
+}  // namespace
+
+TEST_CASE("the instability detector names non-finite fields, escapes and a collapsed time step", "[input][instability]") {
+  CHECK_THAT(health_error([](Particles<2>& P) { P.v[3] = Vec<2>(std::nan(""), 0.0); }),
+             ContainsSubstring("non-finite velocity v") && ContainsSubstring("particle 3 (fluid)"));
+  CHECK_THAT(health_error([](Particles<2>& P) { P.e.back() = INFINITY; }), ContainsSubstring("non-finite enthalpy e") &&
+                                                                                ContainsSubstring("(wall)"));
+  CHECK_THAT(health_error([](Particles<2>& P) { P.x[0] = Vec<2>(5.0, 0.0); }), ContainsSubstring("left the domain") &&
+                                                                                  ContainsSubstring("particle 0"));
+  CHECK_THAT(health_error([](Particles<2>&) {}, 1.0), ContainsSubstring("time step collapsed"));
+  CHECK(health_error([](Particles<2>&) {}) == "healthy");
 }
