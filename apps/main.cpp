@@ -64,6 +64,10 @@ int main(int argc, char** argv) {
   v->add_option("--scale", verify.scale, "resolution multiplier")->check(CLI::Range(0.25, 16.0));
   v->add_option("--data", verify.data_dir, "reference data directory")->check(CLI::ExistingDirectory);
 
+  std::string table;
+  auto* ref = app.add_subcommand("reference", "print a reference table computed by the library (the CSVs in data/)");
+  ref->add_option("name", table, "stefan | contact-temperature")->required()->check(CLI::IsMember({"stefan", "contact-temperature"}));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -85,6 +89,7 @@ int main(int argc, char** argv) {
     }
     if (s->parsed()) return rime::app::sweep(sweep);
     if (v->parsed()) return rime::app::verify(verify);
+    if (ref->parsed()) { fmt::print("{}", rime::reference_table(table)); return 0; }
   } catch (const rime::InputError& e) {
     fmt::print(stderr, "rime: {}\n", e.what());
     return 2;

@@ -94,6 +94,10 @@ Verification verify_heat_schemes(const HeatSchemeParams& = {});
 // Thermal 6. A freezing particle stays inside the mushy range while its liquid fraction goes 1 -> 0.
 Verification verify_latent_plateau(int cells = 20);
 
+// Reference tables computed by the library's reference functions, as the CSV text checked in under data/.
+std::vector<std::string> reference_table_names();
+std::string reference_table(const std::string& name);
+
 // Every case by name, at the CI resolution, for `rime verify`.
 std::vector<std::string> verification_names();
 std::vector<Verification> run_verification(const std::string& name, double resolution_scale = 1.0,

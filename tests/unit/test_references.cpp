@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 import rime;
 
@@ -72,4 +73,21 @@ TEST_CASE("the spreading correlations match the tabulated values", "[reference]"
     ++checked;
   }
   CHECK(checked == 5);
+}
+
+TEST_CASE("the library-generated tables in data/ are what `rime reference` prints now", "[reference]") {
+  const char* dir = std::getenv("RIME_DATA_DIR");
+  for (const auto& [name, file] : {std::pair{"stefan", "stefan_front_rime.csv"}, {"contact-temperature", "contact_temperature_rime.csv"}}) {
+    std::ifstream in(std::string(dir ? dir : "data") + "/" + file);
+    REQUIRE(in.good());
+    std::stringstream text;
+    text << in.rdbuf();
+    INFO(file << " differs from `rime reference " << name << "`: regenerate it with the command in its header");
+    CHECK(text.str() == reference_table(name));
+  }
+  // the one-phase rows agree with the independently computed table
+  const auto shared = rows("stefan_neumann_lambda.csv");
+  for (const auto& r : rows("stefan_front_rime.csv"))
+    for (const auto& s : shared)
+      if (r[0] == s[0] && r[1] == "0" && s[1] == "0") CHECK_THAT(std::stod(r[2]), WithinRel(std::stod(s[3]), 1e-5));
 }
