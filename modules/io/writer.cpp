@@ -19,14 +19,16 @@ using namespace h5;
 std::vector<Column> observer_columns() {
   return {{"t", "s"}, {"step", "1"}, {"dt", "s"}, {"spreading", "1 (R/R_d)"}, {"extent", "1 (R/R_d)"}, {"height", "m"},
           {"frozen_fraction", "1"}, {"icing_time", "s"}, {"bottom_temperature", "C"}, {"kinetic_energy", "J (J/m in 2-D)"},
-          {"internal_energy", "J (J/m in 2-D)"}, {"heat_to_wall", "J (J/m in 2-D)"}, {"detached_fraction", "1"}};
+          {"internal_energy", "J (J/m in 2-D)"}, {"heat_to_wall", "J (J/m in 2-D)"}, {"detached_fraction", "1"},
+          {"potential_energy", "J (J/m in 2-D)"}, {"surface_energy", "J (J/m in 2-D)"}, {"total_energy", "J (J/m in 2-D)"}};
 }
 
 namespace {
 template <int D> std::vector<double> observer_row(const Snapshot<D>& s) {
   const auto& o = s.obs;
   return {s.t, static_cast<double>(s.step), s.dt, o.spreading, o.extent, o.height, o.frozen_fraction, o.icing_time,
-          o.bottom_temperature, o.kinetic_energy, o.internal_energy, o.heat_to_wall, o.detached_fraction};
+          o.bottom_temperature, o.kinetic_energy, o.internal_energy, o.heat_to_wall, o.detached_fraction,
+          o.potential_energy, o.surface_energy, o.total_energy()};
 }
 
 }  // namespace

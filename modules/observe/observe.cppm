@@ -22,6 +22,11 @@ struct Observables {
   double kinetic_energy = 0.0;    // J (J/m in 2-D)
   double internal_energy = 0.0;   // sum m_th e over particles whose temperature evolves, J
   double heat_to_wall = 0.0;      // heat taken in by temperature-held particles, J
+  double potential_energy = 0.0;  // -sum m g . x over droplet particles, J
+  double surface_energy = 0.0;    // sigma (A_lg - cos(theta) A_sl), J (surface_energy below)
+  // kinetic + potential + internal + surface + heat into held particles: constant but for the
+  // dissipation that the model does not turn into heat (artificial viscosity, delta-SPH, XSPH)
+  double total_energy() const { return kinetic_energy + potential_energy + internal_energy + surface_energy + heat_to_wall; }
   double detached_fraction = 0.0; // droplet mass splashed off, not connected to the wall (heat stage)
 };
 
@@ -57,6 +62,31 @@ Observables observe(const Particles<D>& P, const Reference<D>& ref, double dx, c
   o.detached_fraction = mass + o.detached_fraction > 0.0 ? o.detached_fraction / (mass + o.detached_fraction) : 0.0;
   if (layer) o.bottom_temperature = Tsum / static_cast<double>(layer);
   return o;
+}
+
+// -sum m g . x over the droplet's particles, J (J/m in 2-D).
+template <int D> double potential_energy(const Particles<D>& P, const Vec<D>& g) {
+  double E = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (in_droplet(P.kind[i])) E -= P.m[i] * g.dot(P.x[i]);
+  return E;
+}
+
+// Surface energy of a droplet on a wall (J, J/m in 2-D): sigma A_lg for the liquid-gas interface, and
+// -sigma cos(theta) A_sl for the wetted wall (Young: there the solid-gas energy becomes solid-liquid).
+// A_lg from the smoothed colour cbar (eq. 19): across a flat surface sum_i V_i (1 - cbar_i) per unit
+// area is the kernel's mean reach past it, integral_0^inf P(Z > d) dd = h / (2 sqrt(pi)) for the
+// Gaussian (its 1-D marginal is N(0, h^2/2)); walls count as liquid in cbar, so the wetted part is not
+// in A_lg. A_sl: 2 r (2-D) or pi r^2 (3-D) for the wetted radius r = spreading R_d.
+template <int D>
+double surface_energy(const Particles<D>& P, const std::vector<double>& cbar, double h, double sigma, double theta_deg,
+                      double wetted_radius) {
+  double reach = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == Kind::fluid) reach += P.V(i) * std::max(0.0, 1.0 - cbar[i]);
+  const double A_lg = reach * 2.0 * std::sqrt(pi) / h;
+  const double A_sl = D == 2 ? 2.0 * wetted_radius : pi * wetted_radius * wetted_radius;
+  return sigma * (A_lg - std::cos(theta_deg * pi / 180.0) * A_sl);
 }
 
 }  // namespace rime

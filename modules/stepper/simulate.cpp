@@ -83,12 +83,17 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
   const auto& P = solver.particles();
 
   Snapshot<D> snap;
+  const bool any_wall = std::any_of(P.kind.begin(), P.kind.end(), [](Kind k) { return k == Kind::wall; });
   const bool heat_stage = o.heat_stage && c.model.heat;
   auto fill = [&] {
     snap.t = solver.time(); snap.dt = solver.dt(); snap.step = solver.steps(); snap.stage = st.stage;
     snap.x = P.x; snap.v = P.v; snap.rho = P.rho; snap.p = P.p; snap.T = P.T; snap.phi = P.phi; snap.kind = P.kind;
     snap.obs = observe(P, c.reference, c.dx, st.detached.empty() ? nullptr : &st.detached);
     snap.obs.heat_to_wall = solver.heat_to_held();
+    const auto& k = solver.setup().constants;
+    snap.obs.potential_energy = potential_energy(P, k.g);
+    snap.obs.surface_energy = surface_energy(P, solver.aux().cbar, k.h, k.sigma, c.contact_angle_deg,
+                                             any_wall ? snap.obs.spreading * c.reference.droplet_radius : 0.0);
     snap.obs.icing_time = st.icing_time;
     snap.solver = &solver;
     snap.stepper = &st;
@@ -105,8 +110,6 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
         ((solver.time() >= o.settle_after && obs.kinetic_energy <= o.settle_fraction * st.ke_peak) ||
          solver.time() >= o.flow_until)) {
       st.stage = Stage::heat;
-      bool any_wall = false;
-      for (auto k : P.kind) any_wall = any_wall || k == Kind::wall;
       if (any_wall) st.detached = detached_particles(solver);
     }
     if (st.stage == Stage::flow) solver.step();

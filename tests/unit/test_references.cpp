@@ -91,3 +91,21 @@ TEST_CASE("the library-generated tables in data/ are what `rime reference` print
     for (const auto& s : shared)
       if (r[0] == s[0] && r[1] == "0" && s[1] == "0") CHECK_THAT(std::stod(r[2]), WithinRel(std::stod(s[3]), 1e-5));
 }
+
+TEST_CASE("the surface-energy observer gives sigma times the perimeter of a drop", "[observe]") {
+  // measured: 1.03, 1.11 and 0.95 of 2 pi R sigma at R/dx = 10, 20, 40 (the lattice disc's staircase edge)
+  for (const int cells : {10, 20, 40}) {
+    Case<2> c;
+    const double R = 1e-3;
+    c.dx = R / cells;
+    c.gravity = 0.0;
+    c.materials = {water()};
+    c.model.heat = false;
+    c.bodies.push_back({Ball<2>{Vec<2>::Zero(), R}, Kind::fluid, 0, Vec<2>::Zero(), 20.0});
+    for (const auto& s : simulate(c, RunOptions{})) {
+      INFO("R/dx = " << cells);
+      CHECK_THAT(s.obs.surface_energy, WithinRel(c.sigma * 2.0 * pi * R, 0.15));
+      break;
+    }
+  }
+}
