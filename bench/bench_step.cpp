@@ -5,6 +5,8 @@
 // Column 1 m x 2 m in a 4 m tank; N is set through the spacing. Counter: particle-steps per second.
 #include <benchmark/benchmark.h>
 #include <cmath>
+#include <fstream>
+#include <unistd.h>
 #include <memory>
 import rime;
 
@@ -34,16 +36,31 @@ Case<2> dam_break(long target_particles, bool peer) {
   return c;
 }
 
+// Resident memory of this process now, bytes (Linux /proc/self/statm).
+double resident_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  double pages = 0.0, resident = 0.0;
+  statm >> pages >> resident;
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
 void BM_FlowStep(benchmark::State& state) {
   const bool peer = state.range(1) != 0;
+  const double before = resident_bytes();
   auto solver = std::make_unique<Solver<2>>(make_setup(dam_break(state.range(0), peer)));
+  solver->step();  // every buffer allocated
+  const double memory = resident_bytes() - before;
   for (auto _ : state) solver->step();
   const double n = static_cast<double>(solver->particles().size());
   state.counters["particles"] = n;
+  state.counters["bytes_per_particle"] = memory / n;
   state.counters["particle_steps_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["dt"] = solver->dt();
   state.SetLabel(peer ? "peer-matched (Wendland C2)" : "paper (Gaussian + correction)");
 }
 }  // namespace
 
-BENCHMARK(BM_FlowStep)->Args({11000, 1})->Args({42000, 1})->Args({42000, 0})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+// peer-matched at the peer's three sizes; the paper's configuration from 1e4 to 1e6 for the scaling
+BENCHMARK(BM_FlowStep)->Args({11000, 1})->Args({42000, 1})->Args({166000, 1})
+    ->Args({10000, 0})->Args({42000, 0})->Args({100000, 0})->Args({1000000, 0})
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
