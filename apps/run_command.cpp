@@ -89,7 +89,8 @@ RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile st
   r.beta_max = loop.beta_max;
   r.extent_max = loop.extent_max;
   const auto t0 = std::chrono::steady_clock::now();
-  auto wall = [&] { return loop.wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const double wall_before = loop.wall_before;  // wall time of the run before its resume
+  auto wall = [&] { return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   double next_print = 0.0, next_checkpoint = a.checkpoint_seconds > 0.0 ? a.checkpoint_seconds : 1e300;
   auto save = [&](const Snapshot<2>& s) {
     loop.beta_max = r.beta_max;

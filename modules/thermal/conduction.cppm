@@ -29,14 +29,18 @@ struct HarmonicInterface {
 // leaves i enters j and total energy is conserved to round-off.
 template <int D, class Interface> struct HeatConduction {
   // G_ij = -V_i V_j K_ij x_ij . grad_i W_ij / (|x_ij|^2 + 0.01 h^2) >= 0, symmetric in i and j:
-  // m_i de_i/dt = sum_j G_ij (T_j - T_i). The implicit heat stage assembles its matrix from it.
+  // m_i de_i/dt = sum_j G_ij (T_j - T_i). The implicit heat stage assembles its matrix from it, with the
+  // geometric part (fixed while the particles rest) apart from the conductance (which follows phi).
+  static double geometry(const Particles<D>& P, double h, const Pair<D>& q) {
+    return -P.V(q.i) * P.V(q.j) * q.xij.dot(q.gradW) / (q.r * q.r + 0.01 * h * h);
+  }
+  static double conductance(const Particles<D>& P, const std::vector<double>& l, const Pair<D>& q) {
+    return P.T_held[q.j]   ? Interface::held(l[q.i], l[q.j])
+           : P.T_held[q.i] ? Interface::held(l[q.j], l[q.i])
+                           : Interface::conductance(l[q.i], l[q.j]);
+  }
   static double coupling(const Particles<D>& P, const std::vector<double>& lambda, double h, const Pair<D>& q) {
-    const auto& l = lambda;
-    const double K = P.T_held[q.j]   ? Interface::held(l[q.i], l[q.j])
-                     : P.T_held[q.i] ? Interface::held(l[q.j], l[q.i])
-                                     : Interface::conductance(l[q.i], l[q.j]);
-    const double F = q.xij.dot(q.gradW) / (q.r * q.r + 0.01 * h * h);
-    return -P.V(q.i) * P.V(q.j) * K * F;
+    return geometry(P, h, q) * conductance(P, lambda, q);
   }
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& P = c.P;

@@ -44,6 +44,13 @@ ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pl, co
     inner[k++] = static_cast<int>(i);
     for (auto p = pl.start[i]; p < pl.start[i] + pl.count[i]; ++p) inner[k++] = static_cast<int>(pl.j[p]);
   }
+  std::vector<double> geometry(pl.j.size());  // the pairs' geometric factors, by pair-list slot
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    for (auto p = pl.start[i]; p < pl.start[i] + pl.count[i]; ++p) {
+      const Pair<D> q{i, pl.j[p], pl.xij[p], pl.r[p], pl.W[p], pl.gradW[p], pl.gradW[p]};
+      geometry[p] = HeatConduction<D, Interface>::geometry(P, h, q);
+    }
   Eigen::VectorXd T(n), b(n), C(n);
   Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cg;
   cg.setTolerance(1e-13);
@@ -67,7 +74,7 @@ ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pl, co
       for (auto p = pl.start[i]; p < pl.start[i] + pl.count[i]; ++p, ++k) {
         const std::size_t j = pl.j[p];
         const Pair<D> q{i, j, pl.xij[p], pl.r[p], pl.W[p], pl.gradW[p], pl.gradW[p]};
-        const double G = dt * HeatConduction<D, Interface>::coupling(P, lambda, h, q);
+        const double G = dt * (geometry[p] * HeatConduction<D, Interface>::conductance(P, lambda, q));
         diagonal += G;
         if (P.T_held[j]) { value[k] = 0.0; rhs += G * P.T[j]; } else value[k] = -G;
       }

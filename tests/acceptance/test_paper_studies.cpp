@@ -13,7 +13,7 @@ namespace {
 struct Outcome {
   double beta_max = 0.0, icing_time = std::numeric_limits<double>::quiet_NaN();
   double first_frozen_height = -1.0, first_frozen_lateral = -1.0, bottom_layer_width = 0.0;
-  bool frozen_fraction_monotone = true, wall_crossed = false;
+  bool frozen_fraction_monotone = true, wall_crossed = false, mass_conserved = true;
 };
 
 Outcome run(const DropletImpact& d) {
@@ -23,8 +23,13 @@ Outcome run(const DropletImpact& d) {
   o.stop_frozen_fraction = 0.999;
   o.flow_until = 4.0 * d.radius / d.speed;  // the heat stage starts at about maximum spreading
   Outcome r;
-  double last_frozen = 0.0;
+  double last_frozen = 0.0, droplet_mass = -1.0;
   for (const auto& s : simulate(c, o)) {
+    double mass = 0.0;  // liquid and ice: particles never change their mass, so this is exact
+    for (std::size_t i = 0; i < s.x.size(); ++i)
+      if (s.kind[i] != Kind::wall) mass += s.solver->particles().m[i];
+    if (droplet_mass < 0.0) droplet_mass = mass;
+    r.mass_conserved = r.mass_conserved && mass == droplet_mass;
     r.beta_max = std::max(r.beta_max, s.obs.spreading);
     r.frozen_fraction_monotone = r.frozen_fraction_monotone && s.obs.frozen_fraction >= last_frozen - 1e-12;
     last_frozen = s.obs.frozen_fraction;
@@ -55,6 +60,8 @@ TEST_CASE("Hu et al.: spreading rises with impact speed, and no step breaks the 
   CHECK(fast.frozen_fraction_monotone);
   CHECK_FALSE(slow.wall_crossed);
   CHECK_FALSE(fast.wall_crossed);
+  CHECK(slow.mass_conserved);
+  CHECK(fast.mass_conserved);
 }
 
 // Known to fail at R/dx = 8 with the default (contact-angle) wetting model: 2.20 s at 1 m/s against
@@ -70,6 +77,9 @@ TEST_CASE("Hu et al.: icing time falls with impact speed", "[acceptance][paper][
 TEST_CASE("copper wall: icing time falls as the wall gets colder", "[acceptance][paper]") {
   const Outcome warm = run(copper_case(-15.0, 2.0, 8)), cold = run(copper_case(-35.0, 2.0, 8));
   INFO("icing time at -15 C " << warm.icing_time << " s, at -35 C " << cold.icing_time << " s");
+  CHECK_FALSE(warm.wall_crossed);
+  CHECK_FALSE(cold.wall_crossed);
+  CHECK(warm.mass_conserved);
   REQUIRE(std::isfinite(warm.icing_time));
   REQUIRE(std::isfinite(cold.icing_time));
   CHECK(cold.icing_time < warm.icing_time);
@@ -87,6 +97,8 @@ Outcome chen() {
 TEST_CASE("Chen et al.: freezing starts in the bottom layer", "[acceptance][paper]") {
   const Outcome r = chen();
   INFO("first ice at height " << r.first_frozen_height << " m");
+  CHECK_FALSE(r.wall_crossed);
+  CHECK(r.mass_conserved);
   REQUIRE(r.first_frozen_height >= 0.0);
   CHECK(r.first_frozen_height < 1e-3 / 8);  // in the contact layer (its centre sits at dx/2)
 }
@@ -101,5 +113,7 @@ TEST_CASE("Chen et al.: in the bottom layer freezing starts at the edge", "[acce
 TEST_CASE("Weber sweep: icing time rises with We", "[acceptance][paper]") {
   const Outcome low = run(weber_case(60.0, 2.0, 8)), high = run(weber_case(240.0, 2.0, 8));
   INFO("icing time at We 60 " << low.icing_time << " s, at We 240 " << high.icing_time << " s");
+  CHECK_FALSE(low.wall_crossed);
+  CHECK_FALSE(high.wall_crossed);
   CHECK(high.icing_time > low.icing_time);
 }
