@@ -22,7 +22,7 @@ void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
   c->add_option("--weber", r.weber, "Weber number rho v^2 D / sigma (sets sigma)")->check(CLI::Range(1e-3, 1e5));
   c->add_option("--resolution", r.resolution, "droplet radius / particle spacing")->check(CLI::Range(4, 400));
   c->add_option("--t-end", r.t_end, "end time, s (a run stops once frozen)")->check(CLI::Range(1e-6, 1e4));
-  c->add_option("--flow-until", r.flow_until, "latest start of the heat stage, s")->check(CLI::Range(0.0, 1e4));
+  c->add_option("--flow-until", r.flow_until, "latest start of the heat stage, s (default 4 R/U)")->check(CLI::Range(0.0, 1e4));
   c->add_option("--every", r.every, "field snapshot interval in the flow stage, s")->check(CLI::Range(1e-7, 1.0));
   c->add_option("--out", r.out, "output directory");
   c->add_flag("--quiet", r.quiet, "no progress lines");

@@ -66,11 +66,8 @@ RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile st
   require(d.wall_temperature < 0.0, "wall temperature", d.wall_temperature, "< 0 C for a freezing study");
   require(a.t_end > 0.0, "t_end", a.t_end, "> 0 s");
   const Case<2> c = droplet_on_wall<2>(d);
-  RunOptions o;
-  o.t_end = a.t_end;
-  o.stop_frozen_fraction = 0.999;
-  o.flow_until = a.flow_until > 0.0 ? a.flow_until : 4.0 * d.radius / std::max(d.speed, 0.1);
-  o.settle_fraction = 0.01;
+  RunOptions o = impact_run(d, a.t_end);
+  if (a.flow_until > 0.0) o.flow_until = a.flow_until;
   const std::string checkpoint_path = a.out + "/checkpoint.h5";
   std::optional<Checkpoint<2>> resume;
   std::unique_ptr<RunWriter<2>> writer;

@@ -8,6 +8,7 @@ export module rime.cases;
 export import rime.scene;
 export import rime.particles;
 import rime.kernel;
+import rime.stepper;
 
 export namespace rime {
 
@@ -59,6 +60,19 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   c.reference = {Vec<D>::Zero(), d.radius, 0.0, d.speed};
   c.model.ice.enabled = false;
   return c;
+}
+
+// How the paper's impact studies are run: to 99.9 % frozen, the heat stage from 4 R_d/U (about the
+// time of maximum spreading of a 3-D drop) or once the kinetic energy has fallen to 1 % of its peak.
+// RunOptions::spreading_hold (start at maximum spreading) is off: with the default wetting model a
+// 2-D lamella at R/dx = 8 keeps spreading to the wall's edge at 1.7 and 2 m/s (beta = 10.2).
+inline RunOptions impact_run(const DropletImpact& d, double t_end = 30.0) {
+  RunOptions o;
+  o.t_end = t_end;
+  o.stop_frozen_fraction = 0.999;
+  o.flow_until = 4.0 * d.radius / std::max(d.speed, 0.1);
+  o.settle_fraction = 0.01;
+  return o;
 }
 
 // Hu et al. (2016) as in the paper: R = 1.3 mm water at 20 C on aluminium at -25 C, v = 1 .. 2 m/s.

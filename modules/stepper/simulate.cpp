@@ -106,9 +106,10 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
     co_yield snap;
   }
   while (solver.time() < o.t_end && solver.steps() < o.max_steps) {
+    const bool spread_out = o.spreading_hold > 0.0 && solver.time() - st.spreading_grew_at >= o.spreading_hold;
     if (st.stage == Stage::flow && heat_stage &&
         ((solver.time() >= o.settle_after && obs.kinetic_energy <= o.settle_fraction * st.ke_peak) ||
-         solver.time() >= o.flow_until)) {
+         solver.time() >= o.flow_until || spread_out)) {
       st.stage = Stage::heat;
       if (any_wall) st.detached = detached_particles(solver);
     }
@@ -131,6 +132,10 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
     }
     obs = observe(P, c.reference, c.dx, st.detached.empty() ? nullptr : &st.detached);
     st.ke_peak = std::max(st.ke_peak, obs.kinetic_energy);
+    if (obs.spreading > st.spreading_peak + c.dx / std::max(c.reference.droplet_radius, c.dx)) {
+      st.spreading_peak = obs.spreading;
+      st.spreading_grew_at = solver.time();
+    }
     if (std::isnan(st.icing_time) && obs.frozen_fraction >= o.icing_threshold) st.icing_time = solver.time();
     const bool stop = obs.frozen_fraction >= o.stop_frozen_fraction;
     const bool due = o.every <= 0.0 || solver.time() >= st.next_output - 1e-12 * o.t_end ||

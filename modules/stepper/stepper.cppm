@@ -36,6 +36,9 @@ struct RunOptions {
   double settle_fraction = 0.01;
   double settle_after = 0.0;           // s
   double flow_until = 1e300;           // s: the heat stage starts by this time even if still moving
+  // > 0: the heat stage also starts once the spreading coefficient has not grown by a particle
+  // spacing for this long (s): the droplet freezes in its maximally spread shape.
+  double spreading_hold = 0.0;
   HeatScheme heat_scheme = HeatScheme::implicit;
   ImplicitHeatOptions implicit{};
   double dt_collapse = 1e-3;           // instability: dt below this fraction of the first dt
@@ -49,6 +52,7 @@ struct RunOptions {
 struct StepperState {
   Stage stage = Stage::flow;
   double ke_peak = 0.0, icing_time = std::numeric_limits<double>::quiet_NaN(), dt_first = 0.0, next_output = 0.0;
+  double spreading_peak = 0.0, spreading_grew_at = 0.0;  // largest spreading so far, and when it last grew
   std::vector<std::uint8_t> detached;  // set when the heat stage starts
 };
 

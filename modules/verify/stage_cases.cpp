@@ -13,12 +13,9 @@ namespace rime {
 namespace {
 struct Freeze { double icing_time = std::numeric_limits<double>::quiet_NaN(); long heat_steps = 0; double heat_wall_s = 0.0; };
 
-Freeze freeze(const Case<2>& c, double flow_until, HeatScheme scheme) {
-  RunOptions o;
-  o.t_end = 30.0;
-  o.every = 0.0;
-  o.stop_frozen_fraction = 0.999;
-  o.flow_until = flow_until;
+Freeze freeze(const DropletImpact& d, HeatScheme scheme) {
+  const Case<2> c = droplet_on_wall<2>(d);
+  RunOptions o = impact_run(d);
   o.heat_scheme = scheme;
   Freeze f;
   long first_heat_step = -1;
@@ -36,9 +33,7 @@ Freeze freeze(const Case<2>& c, double flow_until, HeatScheme scheme) {
 Verification verify_heat_schemes(const HeatSchemeParams& p) {
   DropletImpact d = hu_case(p.speed, p.cells);
   d.wall_model = p.wall;
-  const Case<2> c = droplet_on_wall<2>(d);
-  const double flow_until = 4.0 * d.radius / d.speed;
-  const Freeze slow = freeze(c, flow_until, HeatScheme::explicit_midpoint), fast = freeze(c, flow_until, HeatScheme::implicit);
+  const Freeze slow = freeze(d, HeatScheme::explicit_midpoint), fast = freeze(d, HeatScheme::implicit);
   std::ostringstream note;
   note << "Hu droplet " << p.speed << " m/s, R/dx = " << p.cells << ", "
        << (p.wall == WallModel::conducting ? "conducting" : "isothermal") << " aluminium wall at -25 C; heat stage: explicit "

@@ -18,10 +18,7 @@ struct Outcome {
 
 Outcome run(const DropletImpact& d) {
   const Case<2> c = droplet_on_wall<2>(d);
-  RunOptions o;
-  o.t_end = 30.0;
-  o.stop_frozen_fraction = 0.999;
-  o.flow_until = 4.0 * d.radius / d.speed;  // the heat stage starts at about maximum spreading
+  const RunOptions o = impact_run(d);  // the heat stage starts at maximum spreading
   Outcome r;
   double last_frozen = 0.0, droplet_mass = -1.0;
   for (const auto& s : simulate(c, o)) {
