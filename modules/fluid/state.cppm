@@ -76,7 +76,8 @@ void for_each_pair(const PairList<D>& pl, const AuxFields<D>& aux, std::size_t i
   const std::uint32_t b = pl.start[i], e = b + pl.count[i];
   for (std::uint32_t k = b; k < e; ++k) {
     const std::size_t j = pl.j[k];
-    f(Pair<D>{i, j, pl.xij[k], pl.r[k], pl.W[k], pl.gradW[k], aux.L[i] * pl.gradW[k]});
+    const Vec<D> gradW = pl.gradW(k);
+    f(Pair<D>{i, j, pl.xij[k], pl.xij[k].norm(), pl.W[k], gradW, aux.L[i] * gradW});
   }
 }
 

@@ -15,6 +15,7 @@ concept SmoothingKernel = requires(const K k, double r, Vec<D> xij) {
   { k.support() } -> std::convertible_to<double>;
   { k.W(r) } -> std::convertible_to<double>;
   { k.gradW(xij, r) } -> std::convertible_to<Vec<D>>;
+  { k.gradW_factor(r, r) } -> std::convertible_to<double>;
 };
 
 // eq. 3: W(R, h) = alpha_d exp(-R^2), R = r/h, alpha_d = 1/(pi h^2) in 2-D and 1/(pi^1.5 h^3) in 3-D.
@@ -35,8 +36,9 @@ template <int D> struct Gaussian {
   }
   double support() const { return cutoff * h; }
   double W(double r) const { return r < cutoff * h ? alpha_d * std::exp(-(r * r) / (h * h)) : 0.0; }
-  // grad_i W_ij = dW/dr x_ij / r = -2 x_ij W / h^2 (x_ij = x_i - x_j)
-  Vec<D> gradW(const Vec<D>& xij, double r) const { return xij * (-2.0 * W(r) / (h * h)); }
+  // grad_i W_ij = dW/dr x_ij / r = -2 x_ij W / h^2 (x_ij = x_i - x_j); the factor from W(r) known
+  double gradW_factor(double, double w) const { return -2.0 * w / (h * h); }
+  Vec<D> gradW(const Vec<D>& xij, double r) const { return xij * gradW_factor(r, W(r)); }
 };
 
 // Wendland C2: W = alpha (1 - q/2)^4 (2q + 1), q = r/h < 2; alpha = 7/(4 pi h^2) in 2-D, 21/(16 pi h^3) in 3-D.
@@ -53,12 +55,13 @@ template <int D> struct WendlandC2 {
     return alpha_d * s * s * s * s * (2.0 * q + 1.0);
   }
   // dW/dq = -5 q (1 - q/2)^3 alpha, so grad_i W = -5 alpha (1 - q/2)^3 x_ij / h^2
-  Vec<D> gradW(const Vec<D>& xij, double r) const {
+  double gradW_factor(double r, double) const {
     const double q = r / h;
-    if (q >= 2.0) return Vec<D>::Zero();
+    if (q >= 2.0) return 0.0;
     const double s = 1.0 - 0.5 * q;
-    return xij * (-5.0 * alpha_d * s * s * s / (h * h));
+    return -5.0 * alpha_d * s * s * s / (h * h);
   }
+  Vec<D> gradW(const Vec<D>& xij, double r) const { return xij * gradW_factor(r, 0.0); }
 };
 
 template <int D> using AnyKernel = std::variant<Gaussian<D>, WendlandC2<D>>;

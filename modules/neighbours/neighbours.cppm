@@ -17,11 +17,13 @@ export namespace rime {
 
 // Per-pair cache in CSR layout: the pairs of particle i sit at [start[i], start[i] + count[i]).
 // Pair lists are full (j sees i and i sees j) so every sweep is a gather: deterministic, no atomics.
+// 36 bytes a pair: r = |x_ij| and grad_i W_ij = x_ij dW are recomputed where a sweep needs them.
 template <int D> struct PairList {
   std::vector<std::uint32_t> start, count, j;
   std::vector<Vec<D>> xij;    // x_i - x_j, the minimum image on periodic axes
-  std::vector<double> r, W;
-  std::vector<Vec<D>> gradW;  // grad_i W_ij, uncorrected
+  std::vector<double> W;
+  std::vector<double> dW;     // grad_i W_ij = x_ij dW (uncorrected)
+  Vec<D> gradW(std::size_t k) const { return xij[k] * dW[k]; }
   std::size_t pairs() const {
     std::size_t n = 0;
     for (auto c : count) n += c;
@@ -69,9 +71,8 @@ public:
     out.count.assign(n, 0);
     out.j.resize(cand_.size());
     out.xij.resize(cand_.size());
-    out.r.resize(cand_.size());
     out.W.resize(cand_.size());
-    out.gradW.resize(cand_.size());
+    out.dW.resize(cand_.size());
     const double support = kernel.support();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -81,7 +82,8 @@ public:
         const Vec<D> xij = separation(x[i], x[jj]);
         const double rij = xij.norm();
         if (rij >= support) continue;
-        out.j[k] = jj; out.xij[k] = xij; out.r[k] = rij; out.W[k] = kernel.W(rij); out.gradW[k] = kernel.gradW(xij, rij);
+        const double w = kernel.W(rij);
+        out.j[k] = jj; out.xij[k] = xij; out.W[k] = w; out.dW[k] = kernel.gradW_factor(rij, w);
         ++k;
       }
       out.count[i] = k - start_[i];

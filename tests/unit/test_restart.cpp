@@ -27,7 +27,7 @@ Case<2> small_case() {
 }
 RunOptions options() {
   RunOptions o;
-  o.t_end = 0.05;
+  o.t_end = 0.2;
   o.flow_until = 3e-4;
   return o;
 }
