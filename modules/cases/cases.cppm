@@ -51,13 +51,17 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   require(d.sound_speed >= 0.0 && d.sound_speed <= 1e4, "sound speed", d.sound_speed, "[0, 1e4] m/s (0: default rule)");
   c.materials = {water(), d.wall_material};
   c.materials[0].mu = d.viscosity;
-  c.sound_speed = d.sound_speed;
+  c.sound_speed = d.sound_speed;  // 0: twice the default rule, set below once the bodies are in
   const int layers = d.wall_layers > 0 ? d.wall_layers : wall_layers(Gaussian<D>{c.model.h_over_dx * c.dx}.support(), c.dx);
   Body<D> drop{Ball<D>{up<D>() * (d.radius + d.gap * c.dx), d.radius}, Kind::fluid, 0, up<D>() * -d.speed, d.droplet_temperature};
   Body<D> wall{wall_slab<D>(d.wall_width * d.radius, 0.0, layers, c.dx), Kind::wall, 1, Vec<D>::Zero(), d.wall_temperature,
                d.wall_model == WallModel::isothermal ? Thermal::held : Thermal::far_layer_held};
   c.bodies = {drop, wall};
   c.reference = {Vec<D>::Zero(), d.radius, 0.0, d.speed};
+  // The contact jet at impact moves at up to 4 U, so the default 10 U would put it at Mach 0.4; 20 U
+  // keeps it near 0.2. Measured, 2 m/s: at 10 U liquid particles crossed the wall's top layer at
+  // R/dx = 16 and 20 (3 dx deep); at 20 U none at R/dx = 20 and 30.
+  if (d.sound_speed <= 0.0) c.sound_speed = 2.0 * default_sound_speed(c);
   c.model.ice.enabled = false;
   return c;
 }
