@@ -32,12 +32,15 @@ RunOptions options() {
   return o;
 }
 
-// Runs to the end; saves checkpoints at the given steps.
-Final run(std::optional<Checkpoint<2>> from, const std::vector<std::pair<long, std::string>>& saves = {}) {
+// Runs to the end; saves a checkpoint at step `flow_step` and at the `heat_step`-th step of the heat stage.
+Final run(std::optional<Checkpoint<2>> from, long flow_step = -1, const std::string& flow_path = "", long heat_step = -1,
+          const std::string& heat_path = "") {
   Final f;
+  long in_heat = 0;
   for (const auto& s : simulate(small_case(), options(), std::move(from))) {
-    for (const auto& [step, path] : saves)
-      if (s.step == step) save_checkpoint(path, s.checkpoint());
+    if (s.stage == Stage::heat) ++in_heat;
+    if (s.step == flow_step) save_checkpoint(flow_path, s.checkpoint());
+    if (s.stage == Stage::heat && in_heat == heat_step) save_checkpoint(heat_path, s.checkpoint());
     const auto& P = s.solver->particles();
     f = {P.x, P.v, P.rho, P.e, P.p, P.T, P.phi, P.kind, s.t, s.obs.heat_to_wall, s.step};
   }
@@ -49,8 +52,7 @@ TEST_CASE("a run resumed from a checkpoint ends bit-identical to the uninterrupt
   const auto dir = std::filesystem::temp_directory_path() / "rime_test_restart";
   std::filesystem::create_directories(dir);
   const std::string flow = (dir / "flow.h5").string(), heat = (dir / "heat.h5").string();
-  const Final whole = run(std::nullopt, {{60, flow}, {108, heat}});
-  REQUIRE(whole.step > 112);
+  const Final whole = run(std::nullopt, 60, flow, 8, heat);
   const Checkpoint<2> at_flow = load_checkpoint<2>(flow), at_heat = load_checkpoint<2>(heat);
   REQUIRE(at_flow.stepper.stage == Stage::flow);
   REQUIRE(at_heat.stepper.stage == Stage::heat);
@@ -63,7 +65,7 @@ TEST_CASE("a checkpoint of another case or dimension is refused with a message",
   const auto dir = std::filesystem::temp_directory_path() / "rime_test_restart_bad";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "c.h5").string();
-  run(std::nullopt, {{5, path}});
+  run(std::nullopt, 5, path);
   Checkpoint<2> c = load_checkpoint<2>(path);
   DropletImpact other = hu_case(2.0, 8);
   RunOptions o = options();
