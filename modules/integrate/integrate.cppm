@@ -3,3 +3,4 @@
 export module rime.integrate;
 export import :options;
 export import :solver;
+export import :heat_steps;
