@@ -85,10 +85,12 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
   Snapshot<D> snap;
   const bool any_wall = std::any_of(P.kind.begin(), P.kind.end(), [](Kind k) { return k == Kind::wall; });
   const bool heat_stage = o.heat_stage && c.model.heat;
-  auto fill = [&] {
+  auto observed = [&] { return observe(P, c.reference, c.dx, st.detached.empty() ? nullptr : &st.detached); };
+  // `obs`: the observers of the current state if the loop has them already
+  auto fill = [&](const Observables& obs) {
     snap.t = solver.time(); snap.dt = solver.dt(); snap.step = solver.steps(); snap.stage = st.stage;
     snap.x = P.x; snap.v = P.v; snap.rho = P.rho; snap.p = P.p; snap.T = P.T; snap.phi = P.phi; snap.kind = P.kind;
-    snap.obs = observe(P, c.reference, c.dx, st.detached.empty() ? nullptr : &st.detached);
+    snap.obs = obs;
     snap.obs.heat_to_wall = solver.heat_to_held();
     const auto& k = solver.setup().constants;
     snap.obs.potential_energy = potential_energy(P, k.g);
@@ -99,7 +101,7 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
     snap.stepper = &st;
     return snap.obs;
   };
-  Observables obs = fill();
+  Observables obs = fill(observed());
   if (!resume) {
     st.ke_peak = obs.kinetic_energy;
     st.next_output = o.every;
@@ -125,12 +127,12 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
     }
     if (!failure.empty()) {
       solver.undo_step();
-      fill();
+      fill(observed());
       snap.failure = failure;
       co_yield snap;
       throw InstabilityError(failure);
     }
-    obs = observe(P, c.reference, c.dx, st.detached.empty() ? nullptr : &st.detached);
+    obs = observed();
     st.ke_peak = std::max(st.ke_peak, obs.kinetic_energy);
     if (obs.spreading > st.spreading_peak + c.dx / std::max(c.reference.droplet_radius, c.dx)) {
       st.spreading_peak = obs.spreading;
@@ -142,7 +144,7 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
                      (o.every_steps > 0 && solver.steps() % o.every_steps == 0) || stop || solver.time() >= o.t_end;
     if (due) {
       while (st.next_output <= solver.time()) st.next_output += o.every > 0.0 ? o.every : o.t_end;
-      fill();
+      fill(obs);
       co_yield snap;
     }
     if (stop) break;
