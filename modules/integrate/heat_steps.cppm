@@ -80,12 +80,12 @@ template <int D> void Solver<D>::step_heat_implicit(const ImplicitHeatOptions& o
     dt_ = dt;
     t_ += dt;
     ++n_;
-    evaluate(false);
+    // no evaluate here: the next step's rates come from its own solve, so rates_ keep the fluxes
+    // this step used
     const double grow = std::min(o.max_dphi / std::max(dphi, 1e-300), o.max_dT / std::max(dT, 1e-300));
     dt_heat_ = dt * std::clamp(0.9 * grow, 0.5, 2.0);
     return;
   }
 }
-
 
 }  // namespace rime
