@@ -56,7 +56,10 @@ void BM_KernelCorrection(benchmark::State& state) {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < x.size(); ++i) {
       Mat<2> B = Mat<2>::Zero();
-      for (auto k = pl.start[i]; k < pl.start[i] + pl.count[i]; ++k) B -= pl.gradW(k) * pl.xij[k].transpose() * V;
+      for (auto k = pl.start[i]; k < pl.start[i] + pl.count[i]; ++k) {
+        const Vec<2> xij = pl.xij(x, i, k);
+        B -= pl.gradW(xij, k) * xij.transpose() * V;
+      }
       bool fell_back = false;
       L[i] = correction.inverse(B, fell_back);
     }

@@ -71,13 +71,15 @@ template <class F> void for_each_particle(std::size_t n, F&& f) {
 }
 
 // Calls term(pair) for every neighbour j of i, in the pair list's fixed order.
+// x: the positions the pair list was refreshed with.
 template <int D, class F>
-void for_each_pair(const PairList<D>& pl, const AuxFields<D>& aux, std::size_t i, F&& f) {
+void for_each_pair(const PairList<D>& pl, const std::vector<Vec<D>>& x, const AuxFields<D>& aux, std::size_t i, F&& f) {
   const std::uint32_t b = pl.start[i], e = b + pl.count[i];
   for (std::uint32_t k = b; k < e; ++k) {
     const std::size_t j = pl.j[k];
-    const Vec<D> gradW = pl.gradW(k);
-    f(Pair<D>{i, j, pl.xij[k], pl.xij[k].norm(), pl.W[k], gradW, aux.L[i] * gradW});
+    const Vec<D> xij = pl.xij(x, i, k);
+    const Vec<D> gradW = pl.gradW(xij, k);
+    f(Pair<D>{i, j, xij, xij.norm(), static_cast<double>(pl.W[k]), gradW, aux.L[i] * gradW});
   }
 }
 

@@ -190,7 +190,7 @@ template <int D> void Solver<D>::solid_sweep() {
     if (!is_solid(P_.kind[i])) return;
     typename WallPressure<D>::Sum s;
     double cover = 0.0;
-    for_each_pair(pairs_, aux_, i, [&](const Pair<D>& q) {
+    for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) {
       WallPressure<D>{}(c, q, s);
       if (P_.kind[q.j] != Kind::wall) cover += P_.V(q.j) * q.W;
     });
@@ -215,7 +215,7 @@ template <int D> void Solver<D>::colour_sweep() {
     Mat<D> B = Mat<D>::Zero();
     double cbar = colour ? SmoothedColour<D>{}.self(c, i) : 0.0, wall_cover = 0.0;
     Vec<D> wall_grad = Vec<D>::Zero();
-    for_each_pair(pairs_, aux_, i, [&](const Pair<D>& q) {
+    for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) {
       B -= q.gradW * q.xij.transpose() * P_.V(q.j);
       if (colour) cbar += SmoothedColour<D>{}(c, q);
       if (P_.kind[q.j] == Kind::wall) { wall_cover += P_.V(q.j) * q.W; wall_grad -= q.gradW * P_.V(q.j); }
@@ -237,7 +237,7 @@ template <int D> void Solver<D>::normal_sweep() {
   for_each_particle(P_.size(), [&](std::size_t i) {
     Vec<D> n = Vec<D>::Zero();
     if (P_.kind[i] == Kind::fluid)
-      for_each_pair(pairs_, aux_, i, [&](const Pair<D>& q) { n += ColourGradient<D>{}(c, q); });
+      for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) { n += ColourGradient<D>{}(c, q); });
     Vec<D> nhat = ColourGradient<D>::unit(n, h, S_.options.normal_threshold);
     if (turn && !nhat.isZero() && !aux_.wall_normal[i].isZero()) {
       nhat = contact(nhat, aux_.wall_normal[i]);
@@ -263,14 +263,14 @@ template <int D> template <class Interface> void Solver<D>::rates_sweep(bool flo
     const bool liquid = P_.kind[i] == Kind::fluid;
     const bool conducts = heat;  // held particles too: their rate books the heat they take in
     if (flow && liquid) {
-      for_each_pair(pairs_, aux_, i, [&](const Pair<D>& q) {
+      for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) {
         std::apply([&](const auto&... term) { (term(c, q, s), ...); }, flow_terms);
         if (conducts) conduction(c, q, s);
         if (work_on) work(c, q, s);
       });
       s.dv += S_.constants.g + SurfaceTension<D>{}.force(c, i, s);
     } else if (conducts) {
-      for_each_pair(pairs_, aux_, i, [&](const Pair<D>& q) { conduction(c, q, s); });
+      for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) { conduction(c, q, s); });
     }
     rates_.drho[i] = s.drho;
     rates_.dv[i] = s.dv;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // rime.neighbours: cell-linked list, Verlet-style candidate lists with a skin, and the per-pair cache
-// (r, W, grad W) refreshed once per force evaluation.
+// (W, grad W) refreshed once per force evaluation.
 module;
 #include <algorithm>
 #include <array>
@@ -15,20 +15,33 @@ import rime.kernel;
 
 export namespace rime {
 
+// x_i - x_j wrapped to the nearest image on the axes with period[a] > 0.
+template <int D> Vec<D> minimum_image(Vec<D> d, const Vec<D>& period) {
+  for (int a = 0; a < D; ++a)
+    if (period[a] > 0.0) d[a] -= period[a] * std::round(d[a] / period[a]);
+  return d;
+}
+
 // Per-pair cache in CSR layout: the pairs of particle i sit at [start[i], start[i] + count[i]).
 // Pair lists are full (j sees i and i sees j) so every sweep is a gather: deterministic, no atomics.
-// 36 bytes a pair: r = |x_ij| and grad_i W_ij = x_ij dW are recomputed where a sweep needs them.
+// 12 bytes a pair: x_ij is recomputed from the positions (a subtraction; the sweeps read x_j's
+// neighbourhood anyway) and the kernel values are stored in single precision. Both directions of a
+// pair round the same double to the same float, so the antisymmetric sums still conserve momentum and
+// energy to round-off; the relative rounding, 6e-8, is far below the kernel's own discretisation error.
 template <int D> struct PairList {
   std::vector<std::uint32_t> start, count, j;
-  std::vector<Vec<D>> xij;    // x_i - x_j, the minimum image on periodic axes
-  std::vector<double> W;
-  std::vector<double> dW;     // grad_i W_ij = x_ij dW (uncorrected)
-  Vec<D> gradW(std::size_t k) const { return xij[k] * dW[k]; }
+  std::vector<float> W;
+  std::vector<float> dW;      // grad_i W_ij = x_ij dW (uncorrected)
+  Vec<D> period = Vec<D>::Zero();
+  // x_i - x_j for slot k of particle i, from the positions the list was refreshed with
+  Vec<D> xij(const std::vector<Vec<D>>& x, std::size_t i, std::size_t k) const { return minimum_image<D>(x[i] - x[j[k]], period); }
+  Vec<D> gradW(const Vec<D>& xij, std::size_t k) const { return xij * static_cast<double>(dW[k]); }
   std::size_t pairs() const {
     std::size_t n = 0;
     for (auto c : count) n += c;
     return n;
   }
+  std::size_t bytes() const { return (start.size() + count.size() + j.size()) * 4 + (W.size() + dW.size()) * sizeof(float); }
 };
 
 template <int D> class NeighbourSearch {
@@ -44,12 +57,7 @@ public:
   }
 
   // x_i - x_j, wrapped to the nearest image on periodic axes.
-  Vec<D> separation(const Vec<D>& xi, const Vec<D>& xj) const {
-    Vec<D> d = xi - xj;
-    for (int a = 0; a < D; ++a)
-      if (period_[a] > 0.0) d[a] -= period_[a] * std::round(d[a] / period_[a]);
-    return d;
-  }
+  Vec<D> separation(const Vec<D>& xi, const Vec<D>& xj) const { return minimum_image<D>(xi - xj, period_); }
   const Vec<D>& period() const { return period_; }
   const Vec<D>& origin() const { return origin_; }
 
@@ -70,7 +78,7 @@ public:
     out.start = start_;
     out.count.assign(n, 0);
     out.j.resize(cand_.size());
-    out.xij.resize(cand_.size());
+    out.period = period_;
     out.W.resize(cand_.size());
     out.dW.resize(cand_.size());
     const double support = kernel.support();
@@ -83,7 +91,7 @@ public:
         const double rij = xij.norm();
         if (rij >= support) continue;
         const double w = kernel.W(rij);
-        out.j[k] = jj; out.xij[k] = xij; out.W[k] = w; out.dW[k] = kernel.gradW_factor(rij, w);
+        out.j[k] = jj; out.W[k] = static_cast<float>(w); out.dW[k] = static_cast<float>(kernel.gradW_factor(rij, w));
         ++k;
       }
       out.count[i] = k - start_[i];
