@@ -7,7 +7,12 @@
 #include <cmath>
 #include <fstream>
 #include <unistd.h>
+#include <algorithm>
+#include <cstdint>
 #include <memory>
+#include <numeric>
+#include <random>
+#include <vector>
 import rime;
 
 using namespace rime;
@@ -58,7 +63,27 @@ void BM_FlowStep(benchmark::State& state) {
   state.counters["dt"] = solver->dt();
   state.SetLabel(peer ? "peer-matched (Wendland C2)" : "paper (Gaussian + correction)");
 }
+
+// The paper's configuration with the particles stored in random order, as a long run's set-up order
+// ends up once the liquid has moved: range(1) = 1 reorders them by cell (the default), 0 never does.
+void BM_FlowStepScattered(benchmark::State& state) {
+  SolverSetup<2> setup = make_setup(dam_break(state.range(0), false));
+  std::vector<std::uint32_t> order(setup.particles.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::shuffle(order.begin(), order.end(), std::mt19937(7));
+  setup.particles.permute(order);
+  setup.options.reorder_every = state.range(1) != 0 ? ModelOptions{}.reorder_every : 0;
+  auto solver = std::make_unique<Solver<2>>(std::move(setup));
+  solver->step();  // the first step reorders
+  for (auto _ : state) solver->step();
+  const double n = static_cast<double>(solver->particles().size());
+  state.counters["particle_steps_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(state.range(1) != 0 ? "scattered, reordered by cell" : "scattered, never reordered");
+}
 }  // namespace
+
+BENCHMARK(BM_FlowStepScattered)->Args({100000, 0})->Args({100000, 1})->Args({1000000, 0})->Args({1000000, 1})
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 // peer-matched at the peer's three sizes; the paper's configuration from 1e4 to 1e6 for the scaling
 BENCHMARK(BM_FlowStep)->Args({11000, 1})->Args({42000, 1})->Args({166000, 1})

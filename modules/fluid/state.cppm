@@ -34,6 +34,10 @@ template <int D> struct AuxFields {
     L.resize(N, Mat<D>::Identity()); c.resize(N, 1.0); cbar.resize(N, 0.0); wall_normal.resize(N, Vec<D>::Zero());
     n.resize(N, Vec<D>::Zero()); nhat.resize(N, Vec<D>::Zero()); lambda.resize(N, 0.0);
   }
+  void permute(const std::vector<std::uint32_t>& order) {
+    rime::permute(L, order); rime::permute(c, order); rime::permute(cbar, order); rime::permute(n, order);
+    rime::permute(nhat, order); rime::permute(lambda, order); rime::permute(wall_normal, order);
+  }
 };
 
 // What every pair term sees: the particles, the auxiliary fields and the model constants.
@@ -60,6 +64,9 @@ template <int D> struct Rates {
   std::vector<Vec<D>> dx;  // advection velocity (v with the correction of eq. 34)
   void resize(std::size_t N) {
     drho.assign(N, 0.0); de.assign(N, 0.0); dv.assign(N, Vec<D>::Zero()); dx.assign(N, Vec<D>::Zero());
+  }
+  void permute(const std::vector<std::uint32_t>& order) {
+    rime::permute(drho, order); rime::permute(de, order); rime::permute(dv, order); rime::permute(dx, order);
   }
 };
 

@@ -39,6 +39,9 @@ struct ModelOptions {
   bool work_terms = true;            // pressure work and viscous heating of eq. 6
   TimeStepCoefficients dt_coefficients{};
   double dt_fixed = 0.0;             // > 0: use this step instead of the stable bound
+  // Flow steps between reorderings of the particles by neighbour-search cell (0: never): as the
+  // liquid moves, set-up order scatters neighbours in memory. Particles::id follows each particle.
+  long reorder_every = 200;
 };
 
 // Wall time spent in each part of the steps so far, s: the performance summary at the end of a run.

@@ -34,7 +34,7 @@ template <int D> struct SolverSetup {
 // solver continues bit for bit (the sweeps are not re-run, since wall densities read their own last value).
 template <int D> struct SolverState {
   double t = 0.0, dt = 0.0, dt_heat = 0.0, heat_to_held = 0.0, heat_rate_to_held = 0.0;
-  long step = 0;
+  long step = 0, next_reorder = 0;
   bool pairs_fresh = false;
   std::vector<Vec<D>> neighbour_reference;  // positions of the last candidate-list build
   AuxFields<D> aux;
@@ -48,7 +48,7 @@ public:
   // Continues from a saved state; setup.particles must be the particles saved with it.
   Solver(SolverSetup<D> setup, const SolverState<D>& state);
   SolverState<D> state() const {
-    return {t_, dt_, dt_heat_, heat_to_held_, heat_rate_to_held_, n_, pairs_fresh_, search_.reference(), aux_, rates_, bounds_};
+    return {t_, dt_, dt_heat_, heat_to_held_, heat_rate_to_held_, n_, next_reorder_, pairs_fresh_, search_.reference(), aux_, rates_, bounds_};
   }
   Solver(const Solver&) = delete;             // holds a reference into its own setup
   Solver& operator=(const Solver&) = delete;
@@ -93,6 +93,7 @@ private:
     if (S_.options.heat) update_thermodynamic_state(P_, S_.materials, aux_.lambda, lambda_ice_);
   }
   TimeStepBounds stable_bounds(bool flow) const;
+  void reorder_by_cell();
   void advance(double dt, bool flow);
 
   SolverSetup<D> S_;
@@ -115,7 +116,7 @@ private:
   double heat_rate_to_held_ = 0.0, heat_to_held_ = 0.0;
   double t_ = 0.0, dt_ = 0.0;
   double dt_heat_ = 0.0;      // the implicit heat stage's next step, s
-  long n_ = 0;
+  long n_ = 0, next_reorder_ = 0;
 };
 
 namespace detail {
@@ -151,7 +152,7 @@ Solver<D>::Solver(SolverSetup<D> setup, const SolverState<D>& st)
               S_.origin),
       aux_(st.aux), rates_(st.rates), bounds_(st.bounds), pairs_fresh_(st.pairs_fresh),
       heat_rate_to_held_(st.heat_rate_to_held), heat_to_held_(st.heat_to_held), t_(st.t), dt_(st.dt), dt_heat_(st.dt_heat),
-      n_(st.step) {
+      n_(st.step), next_reorder_(st.next_reorder) {
   const std::size_t N = P_.size();
   require(st.neighbour_reference.size() == N && aux_.lambda.size() == N && rates_.de.size() == N,
           "saved solver state: particles", N, "equal to the saved state's");
@@ -328,7 +329,20 @@ template <int D> void Solver<D>::advance(double dt, bool flow) {
   });
 }
 
+// Between steps: the rates and auxiliary fields move with their particles; the candidate lists are
+// rebuilt (their indices are stale), the pair cache is refreshed by the next evaluation.
+template <int D> void Solver<D>::reorder_by_cell() {
+  const Stopwatch watch(times_.neighbours);
+  const auto order = search_.cell_order(P_.x);
+  P_.permute(order);
+  aux_.permute(order);
+  rates_.permute(order);
+  search_.build(P_.x);
+  next_reorder_ = n_ + S_.options.reorder_every;
+}
+
 template <int D> void Solver<D>::step() {
+  if (S_.options.reorder_every > 0 && n_ >= next_reorder_) reorder_by_cell();
   dt_ = S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.min();
   x0_ = P_.x; v0_ = P_.v; rho0_ = P_.rho; e0_ = P_.e; kind0_ = P_.kind;
   last_step_flow_ = true;

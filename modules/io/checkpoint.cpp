@@ -16,6 +16,12 @@ namespace rime {
 using namespace h5;
 
 namespace {
+void put(hid_t g, const std::string& name, const std::vector<std::uint32_t>& v) {
+  dataset(g, name, H5T_NATIVE_UINT32, v.data(), v.size(), 1);
+}
+void get(hid_t g, const std::string& name, std::size_t n, std::vector<std::uint32_t>& v) {
+  v = read_values<std::uint32_t>(g, name, n, H5T_NATIVE_UINT32);
+}
 template <class T> void put(hid_t g, const std::string& name, const std::vector<T>& v) {
   constexpr bool bytes = sizeof(T) == 1;
   const hsize_t cols = bytes ? 1 : sizeof(T) / sizeof(double);
@@ -39,7 +45,7 @@ template <int D, class Particles, class Solver, class F> void each_array(Particl
   f("particles", "x", P.x); f("particles", "v", P.v); f("particles", "rho", P.rho); f("particles", "e", P.e);
   f("particles", "p", P.p); f("particles", "T", P.T); f("particles", "phi", P.phi); f("particles", "m", P.m);
   f("particles", "m_th", P.m_th); f("particles", "kind", P.kind); f("particles", "material", P.material);
-  f("particles", "T_held", P.T_held);
+  f("particles", "T_held", P.T_held); f("particles", "id", P.id);
   f("solver", "neighbour_reference", s.neighbour_reference);
   f("solver", "L", s.aux.L); f("solver", "c", s.aux.c); f("solver", "cbar", s.aux.cbar); f("solver", "n", s.aux.n);
   f("solver", "nhat", s.aux.nhat); f("solver", "lambda", s.aux.lambda); f("solver", "wall_normal", s.aux.wall_normal);
@@ -68,6 +74,7 @@ template <int D> void save_checkpoint(const std::string& path, const Checkpoint<
   each_array<D>(P, S, [&](const char* where, const char* name, auto& v) { put(g(where), name, v); });
   each_scalar(S, [&](const char* name, double& v) { attribute(groups[1], name, v, ""); });
   attribute(groups[1], "step", static_cast<double>(S.step), "");
+  attribute(groups[1], "next_reorder", static_cast<double>(S.next_reorder), "");
   attribute(groups[1], "pairs_fresh", S.pairs_fresh ? 1.0 : 0.0, "");
   auto& St = const_cast<StepperState&>(c.stepper);
   each_scalar(St, [&](const char* name, double& v) { attribute(groups[2], name, v, ""); });
@@ -106,6 +113,7 @@ template <int D> Checkpoint<D> load_checkpoint(const std::string& path, Checkpoi
   });
   each_scalar(c.solver, [&](const char* name, double& v) { v = read_attribute(groups[1], name); });
   c.solver.step = static_cast<long>(read_attribute(groups[1], "step"));
+  c.solver.next_reorder = static_cast<long>(read_attribute(groups[1], "next_reorder"));
   c.solver.pairs_fresh = read_attribute(groups[1], "pairs_fresh") != 0.0;
   each_scalar(c.stepper, [&](const char* name, double& v) { v = read_attribute(groups[2], name); });
   c.stepper.stage = read_attribute(groups[2], "stage") != 0.0 ? Stage::heat : Stage::flow;

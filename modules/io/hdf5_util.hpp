@@ -61,16 +61,20 @@ inline std::vector<double> read_doubles(hid_t where, const std::string& name, st
   return out;
 }
 
-inline std::vector<std::uint8_t> read_bytes(hid_t where, const std::string& name, std::size_t expected) {
+template <class T> std::vector<T> read_values(hid_t where, const std::string& name, std::size_t expected, hid_t type) {
   const hid_t d = checked(H5Dopen2(where, name.c_str(), H5P_DEFAULT), "open dataset " + name);
   const hid_t space = H5Dget_space(d);
   const hssize_t n = H5Sget_simple_extent_npoints(space);
   if (static_cast<std::size_t>(n) != expected) throw Error("HDF5: dataset " + name + " holds " + std::to_string(n) + " values, expected " + std::to_string(expected));
-  std::vector<std::uint8_t> out(expected);
-  if (n > 0) check(H5Dread(d, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + name);
+  std::vector<T> out(expected);
+  if (n > 0) check(H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + name);
   H5Sclose(space);
   H5Dclose(d);
   return out;
+}
+
+inline std::vector<std::uint8_t> read_bytes(hid_t where, const std::string& name, std::size_t expected) {
+  return read_values<std::uint8_t>(where, name, expected, H5T_NATIVE_UINT8);
 }
 
 inline double read_attribute(hid_t where, const std::string& name) {

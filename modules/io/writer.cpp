@@ -7,6 +7,7 @@ module;
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <numeric>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -87,6 +88,7 @@ template <int D> struct RunWriter<D>::Impl {
         x << "    <Attribute Name=\"" << s << "\" AttributeType=\"Scalar\" Center=\"Node\">" << item(s, 1) << "</Attribute>\n";
       x << "    <Attribute Name=\"v\" AttributeType=\"Vector\" Center=\"Node\">" << item("v", D) << "</Attribute>\n"
         << "    <Attribute Name=\"kind\" AttributeType=\"Scalar\" Center=\"Node\">" << item("kind", 1, "UChar", 1) << "</Attribute>\n"
+        << "    <Attribute Name=\"id\" AttributeType=\"Scalar\" Center=\"Node\">" << item("id", 1, "UInt", 4) << "</Attribute>\n"
         << "   </Grid>\n";
     }
     x << "  </Grid>\n </Domain>\n</Xdmf>\n";
@@ -201,6 +203,13 @@ template <int D> void RunWriter<D>::write_fields(const Snapshot<D>& s) {
   dataset(g, "T", H5T_NATIVE_DOUBLE, s.T.data(), n, 1);
   dataset(g, "phi", H5T_NATIVE_DOUBLE, s.phi.data(), n, 1);
   dataset(g, "kind", H5T_NATIVE_UINT8, reinterpret_cast<const std::uint8_t*>(s.kind.data()), n, 1);
+  if (s.id.size() == n) {
+    dataset(g, "id", H5T_NATIVE_UINT32, s.id.data(), n, 1);
+  } else {  // a snapshot not made by simulate: the particles in their set-up order
+    std::vector<std::uint32_t> id(n);
+    std::iota(id.begin(), id.end(), 0u);
+    dataset(g, "id", H5T_NATIVE_UINT32, id.data(), n, 1);
+  }
   H5Gclose(g);
   impl_->frames.push_back({s.t, n, std::string("/fields/") + name});
   flush();

@@ -103,7 +103,46 @@ public:
     for (std::uint32_t c = start_[i]; c < start_[i + 1]; ++c) f(cand_[c]);
   }
 
+  // The particles in cell order (cells row by row, particles in a cell by index): reordering the
+  // particles by it puts the neighbours of each near it in memory.
+  // Inside a cell the particles go row by row over quarter-cell sub-cells, so that the order does not
+  // depend on the order they came in.
+  std::vector<std::uint32_t> cell_order(const std::vector<Vec<D>>& x) const {
+    const Grid g = make_grid(x);
+    constexpr long sub = 4;
+    std::vector<std::uint64_t> key(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      std::array<long, D> c;
+      long within = 0;
+      for (int a = 0; a < D; ++a) c[a] = g.coord(x[i], a, period_);
+      for (int a = D - 1; a >= 0; --a) {
+        const double f = (x[i][a] - g.lo[a]) / g.width[a] - std::floor((x[i][a] - g.lo[a]) / g.width[a]);
+        within = within * sub + std::min(sub - 1, static_cast<long>(f * sub));
+      }
+      key[i] = static_cast<std::uint64_t>(g.linear(c)) * static_cast<std::uint64_t>(std::pow(sub, D)) + static_cast<std::uint64_t>(within);
+    }
+    std::vector<std::uint32_t> order = g.order;  // by cell, then index: stable_sort keeps index order on ties
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+    return order;
+  }
+
 private:
+  struct Grid {
+    Vec<D> lo;
+    std::array<long, D> dims;
+    std::array<double, D> width;
+    std::vector<std::uint32_t> cell_start, order;  // particles by cell: order[cell_start[c] .. cell_start[c + 1])
+    long coord(const Vec<D>& xi, int a, const Vec<D>& period) const {
+      const long c = static_cast<long>(std::floor((xi[a] - lo[a]) / width[a]));
+      return period[a] > 0.0 ? ((c % dims[a]) + dims[a]) % dims[a] : c;
+    }
+    long linear(const std::array<long, D>& c) const {
+      long id = 0;
+      for (int a = D - 1; a >= 0; --a) id = id * dims[a] + c[a];
+      return id;
+    }
+  };
+  Grid make_grid(const std::vector<Vec<D>>& x) const;
   bool moved_too_far(const std::vector<Vec<D>>& x) const {
     double worst = 0.0;
 #pragma omp parallel for reduction(max : worst) schedule(static)
@@ -118,55 +157,57 @@ private:
   std::size_t builds_ = 0;
 };
 
-template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
+template <int D> typename NeighbourSearch<D>::Grid NeighbourSearch<D>::make_grid(const std::vector<Vec<D>>& x) const {
   const std::size_t n = x.size();
   const double cell = radius_ + skin_;
-  const double reach2 = cell * cell;
-  Vec<D> lo = Vec<D>::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  Grid g;
+  g.lo = Vec<D>::Constant(std::numeric_limits<double>::max());
+  Vec<D> hi = -g.lo;
   for (const auto& xi : x) {
     if (!xi.allFinite()) throw InstabilityError("neighbour search: a particle position is not finite");
-    lo = lo.cwiseMin(xi); hi = hi.cwiseMax(xi);
+    g.lo = g.lo.cwiseMin(xi); hi = hi.cwiseMax(xi);
   }
-  std::array<long, D> dims;
-  std::array<double, D> width;  // cell width per axis: on a periodic axis the period splits into whole cells
   for (int a = 0; a < D; ++a) {
-    if (period_[a] > 0.0) {
-      lo[a] = origin_[a];
-      dims[a] = static_cast<long>(period_[a] / cell);
-      width[a] = period_[a] / static_cast<double>(dims[a]);
+    if (period_[a] > 0.0) {  // the period splits into whole cells
+      g.lo[a] = origin_[a];
+      g.dims[a] = static_cast<long>(period_[a] / cell);
+      g.width[a] = period_[a] / static_cast<double>(g.dims[a]);
     } else {
-      dims[a] = n ? static_cast<long>((hi[a] - lo[a]) / cell) + 1 : 1;
-      width[a] = cell;
+      g.dims[a] = n ? static_cast<long>((hi[a] - g.lo[a]) / cell) + 1 : 1;
+      g.width[a] = cell;
     }
   }
-  auto coord = [&](const Vec<D>& xi, int a) {
-    const long c = static_cast<long>(std::floor((xi[a] - lo[a]) / width[a]));
-    return period_[a] > 0.0 ? ((c % dims[a]) + dims[a]) % dims[a] : c;
-  };
-  auto linear = [&](const std::array<long, D>& c) {
-    long id = 0;
-    for (int a = D - 1; a >= 0; --a) id = id * dims[a] + c[a];
-    return id;
-  };
   double cells_f = 1.0;
-  for (int a = 0; a < D; ++a) cells_f *= static_cast<double>(dims[a]);
+  for (int a = 0; a < D; ++a) cells_f *= static_cast<double>(g.dims[a]);
   if (cells_f > 64.0 * static_cast<double>(n) + 4096.0)
     throw InstabilityError("neighbour search: particles are spread over " + std::to_string(cells_f) +
                            " cells for " + std::to_string(n) + " particles (a particle has left the domain)");
   const long cells = static_cast<long>(cells_f);
   // counting sort of particles by cell: O(N + cells)
-  std::vector<std::uint32_t> cell_start(static_cast<std::size_t>(cells) + 1, 0), order(n), cell_of(n);
+  g.cell_start.assign(static_cast<std::size_t>(cells) + 1, 0);
+  g.order.resize(n);
+  std::vector<std::uint32_t> cell_of(n);
   for (std::size_t i = 0; i < n; ++i) {
     std::array<long, D> c;
-    for (int a = 0; a < D; ++a) c[a] = coord(x[i], a);
-    cell_of[i] = static_cast<std::uint32_t>(linear(c));
-    ++cell_start[cell_of[i] + 1];
+    for (int a = 0; a < D; ++a) c[a] = g.coord(x[i], a, period_);
+    cell_of[i] = static_cast<std::uint32_t>(g.linear(c));
+    ++g.cell_start[cell_of[i] + 1];
   }
-  for (long c = 0; c < cells; ++c) cell_start[c + 1] += cell_start[c];
-  {
-    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
-  }
+  for (long c = 0; c < cells; ++c) g.cell_start[c + 1] += g.cell_start[c];
+  std::vector<std::uint32_t> fill(g.cell_start.begin(), g.cell_start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) g.order[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  return g;
+}
+
+template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
+  const std::size_t n = x.size();
+  const double reach2 = (radius_ + skin_) * (radius_ + skin_);
+  const Grid grid = make_grid(x);
+  const auto& dims = grid.dims;
+  const auto& cell_start = grid.cell_start;
+  const auto& order = grid.order;
+  auto coord = [&](const Vec<D>& xi, int a) { return grid.coord(xi, a, period_); };
+  auto linear = [&](const std::array<long, D>& c) { return grid.linear(c); };
   auto visit = [&](std::size_t i, auto&& f) {
     std::array<long, D> c0;
     for (int a = 0; a < D; ++a) c0[a] = coord(x[i], a);

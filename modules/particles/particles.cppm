@@ -14,6 +14,13 @@ enum class Kind : std::uint8_t { fluid, wall, ice };
 
 inline bool is_solid(Kind k) { return k != Kind::fluid; }  // fixed in place: wall or frozen fluid
 
+// v[k] <- v[order[k]]
+template <class T> void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
+  std::vector<T> out(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
+  v.swap(out);
+}
+
 template <int D> struct Particles {
   // integrated state
   std::vector<Vec<D>> x;     // position, m
@@ -30,6 +37,7 @@ template <int D> struct Particles {
   std::vector<Kind> kind;
   std::vector<std::uint8_t> material;     // index into the case's material table
   std::vector<std::uint8_t> T_held;       // 1: temperature held fixed (isothermal wall, far wall layer)
+  std::vector<std::uint32_t> id;          // the particle's index at set-up: follows it through reordering
 
   std::size_t size() const { return x.size(); }
 
@@ -39,6 +47,14 @@ template <int D> struct Particles {
     p.push_back(0.0); T.push_back(0.0); phi.push_back(1.0);
     m.push_back(mi); m_th.push_back(m_thi); kind.push_back(k); material.push_back(mat);
     T_held.push_back(held ? 1 : 0);
+    id.push_back(static_cast<std::uint32_t>(id.size()));
+  }
+  // Particle k takes the place of particle order[k] (reordering by cell keeps neighbours close in memory).
+  void permute(const std::vector<std::uint32_t>& order) {
+    rime::permute(x, order); rime::permute(v, order); rime::permute(rho, order); rime::permute(e, order);
+    rime::permute(p, order); rime::permute(T, order); rime::permute(phi, order); rime::permute(m, order);
+    rime::permute(m_th, order); rime::permute(kind, order); rime::permute(material, order);
+    rime::permute(T_held, order); rime::permute(id, order);
   }
 
   // Volume V_i = m_i / rho_i, used as V_j in every SPH sum.

@@ -89,7 +89,7 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
   // `obs`: the observers of the current state if the loop has them already
   auto fill = [&](const Observables& obs) {
     snap.t = solver.time(); snap.dt = solver.dt(); snap.step = solver.steps(); snap.stage = st.stage;
-    snap.x = P.x; snap.v = P.v; snap.rho = P.rho; snap.p = P.p; snap.T = P.T; snap.phi = P.phi; snap.kind = P.kind;
+    snap.x = P.x; snap.v = P.v; snap.rho = P.rho; snap.p = P.p; snap.T = P.T; snap.phi = P.phi; snap.kind = P.kind; snap.id = P.id;
     snap.obs = obs;
     snap.obs.heat_to_wall = solver.heat_to_held();
     const auto& k = solver.setup().constants;

@@ -72,6 +72,7 @@ template <int D> struct Snapshot {
   std::span<const Vec<D>> x, v;
   std::span<const double> rho, p, T, phi;
   std::span<const Kind> kind;
+  std::span<const std::uint32_t> id;  // each particle's set-up index (the solver reorders particles by cell)
   Observables obs;
   const Solver<D>* solver = nullptr;
   const StepperState* stepper = nullptr;

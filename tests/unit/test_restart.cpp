@@ -2,6 +2,7 @@
 // Checkpoint and resume: a run resumed from a checkpoint file ends bit for bit where the
 // uninterrupted run ends, from the flow stage and from the implicit heat stage.
 #include <catch2/catch_test_macros.hpp>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@ struct Final {
   std::vector<Vec<2>> x, v;
   std::vector<double> rho, e, p, T, phi;
   std::vector<Kind> kind;
+  std::vector<std::uint32_t> id;
   double t = 0.0, heat = 0.0;
   long step = 0;
   bool operator==(const Final&) const = default;
@@ -23,7 +25,9 @@ struct Final {
 Case<2> small_case() {
   DropletImpact d = hu_case(2.0, 6);
   d.wall_model = WallModel::conducting;
-  return droplet_on_wall<2>(d);
+  Case<2> c = droplet_on_wall<2>(d);
+  c.model.reorder_every = 25;  // reorderings by cell before and after the flow checkpoint (step 60)
+  return c;
 }
 RunOptions options() {
   RunOptions o;
@@ -42,7 +46,7 @@ Final run(std::optional<Checkpoint<2>> from, long flow_step = -1, const std::str
     if (s.step == flow_step) save_checkpoint(flow_path, s.checkpoint());
     if (s.stage == Stage::heat && in_heat == heat_step) save_checkpoint(heat_path, s.checkpoint());
     const auto& P = s.solver->particles();
-    f = {P.x, P.v, P.rho, P.e, P.p, P.T, P.phi, P.kind, s.t, s.obs.heat_to_wall, s.step};
+    f = {P.x, P.v, P.rho, P.e, P.p, P.T, P.phi, P.kind, P.id, s.t, s.obs.heat_to_wall, s.step};
   }
   return f;
 }
