@@ -58,8 +58,16 @@ template <int D> struct Case {
   Vec<D> origin = Vec<D>::Zero();            // where the periodic interval starts, m
 };
 
+// Phase speed sqrt(sigma k / rho) of the shortest capillary wave the particles carry (wavelength 2 dx,
+// k = pi/dx). It exceeds the drop-scale speed sqrt(sigma/(rho R)) by sqrt(pi R/dx), so on fine lattices
+// it outruns 10 sqrt(sigma/(rho R)) (at R/dx = 40: 3.0 against 2.7 m/s).
+inline double shortest_capillary_wave_speed(double sigma, double rho, double dx) { return std::sqrt(pi * sigma / (rho * dx)); }
+
 // Default sound speed: 10 x the largest of the body speeds, the capillary speed sqrt(sigma/(rho L))
-// and the free-fall speed sqrt(2 g H), so density varies by about (U/c)^2 = 1 % (eq. 7).
+// and the free-fall speed sqrt(2 g H), so density varies by about (U/c)^2 = 1 % (eq. 7); and at least
+// twice the shortest capillary wave's speed. Below that a drop at rest gains kinetic energy and sheds
+// particles (2-D Laplace drop, R/dx = 40, c = 2.7 m/s: a particle leaves at 8 ms; at 6.0 m/s the
+// largest speed over four capillary times is 0.05 m/s).
 template <int D> double default_sound_speed(const Case<D>& c) {
   const double rho = c.materials.at(0).rho;
   double u = 0.0, lo = std::numeric_limits<double>::max(), hi = -lo, size = lo;
@@ -80,7 +88,7 @@ template <int D> double default_sound_speed(const Case<D>& c) {
   if (c.sigma > 0.0 && size < std::numeric_limits<double>::max()) u = std::max(u, std::sqrt(c.sigma / (rho * size)));
   if (c.gravity > 0.0 && hi > lo) u = std::max(u, std::sqrt(2.0 * c.gravity * (hi - lo)));
   if (!(u > 0.0)) throw InputError("sound speed: the case has no motion, surface tension or gravity to set it; give sound_speed");
-  return 10.0 * u;
+  return std::max(10.0 * u, 2.0 * shortest_capillary_wave_speed(c.sigma, rho, c.dx));
 }
 
 template <int D> void validate(const Case<D>& c) {
