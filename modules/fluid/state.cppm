@@ -73,7 +73,7 @@ template <int D> struct Rates {
 // Runs f(i) for every particle, in parallel; f writes only to index i (gather), so results do not
 // depend on the thread count.
 template <class F> void for_each_particle(std::size_t n, F&& f) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t i = 0; i < n; ++i) f(i);
 }
 

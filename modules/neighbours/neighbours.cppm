@@ -82,7 +82,7 @@ public:
     out.W.resize(cand_.size());
     out.dW.resize(cand_.size());
     const double support = kernel.support();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 64)
     for (std::size_t i = 0; i < n; ++i) {
       std::uint32_t k = start_[i];
       for (std::uint32_t c = start_[i]; c < start_[i + 1]; ++c) {
@@ -233,7 +233,7 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
     }
   };
   start_.assign(n + 1, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t count = 0;
     visit(i, [&](std::uint32_t) { ++count; });
@@ -241,7 +241,7 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
   }
   for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
   cand_.resize(start_[n]);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t k = start_[i];
     visit(i, [&](std::uint32_t jj) { cand_[k++] = jj; });
