@@ -42,6 +42,9 @@ struct ModelOptions {
   // Flow steps between reorderings of the particles by neighbour-search cell (0: never): as the
   // liquid moves, set-up order scatters neighbours in memory. Particles::id follows each particle.
   long reorder_every = 200;
+  // Candidate lists reach the kernel support plus this skin (in h) and are rebuilt once a particle
+  // has moved half of it.
+  double neighbour_skin = 0.1;
 };
 
 // Wall time spent in each part of the steps so far, s: the performance summary at the end of a run.

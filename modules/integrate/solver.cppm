@@ -132,7 +132,7 @@ Solver<D>::Solver(SolverSetup<D> setup)
       kernel_(detail::make_kernel<D>(S_.options.kernel, S_.constants.h)),
       W0_(std::visit([](const auto& k) { return k.W(0.0); }, kernel_)),
       lambda_ice_(S_.options.ice.lambda_ice(S_.wall_conductivity, S_.materials.at(0).lambda_s, S_.impact_speed)),
-      search_(std::visit([](const auto& k) { return k.support(); }, kernel_), 0.1 * S_.constants.h, S_.period,
+      search_(std::visit([](const auto& k) { return k.support(); }, kernel_), S_.options.neighbour_skin * S_.constants.h, S_.period,
               S_.origin) {
   const std::size_t N = P_.size();
   aux_.resize(N);
@@ -148,7 +148,7 @@ Solver<D>::Solver(SolverSetup<D> setup, const SolverState<D>& st)
       kernel_(detail::make_kernel<D>(S_.options.kernel, S_.constants.h)),
       W0_(std::visit([](const auto& k) { return k.W(0.0); }, kernel_)),
       lambda_ice_(S_.options.ice.lambda_ice(S_.wall_conductivity, S_.materials.at(0).lambda_s, S_.impact_speed)),
-      search_(std::visit([](const auto& k) { return k.support(); }, kernel_), 0.1 * S_.constants.h, S_.period,
+      search_(std::visit([](const auto& k) { return k.support(); }, kernel_), S_.options.neighbour_skin * S_.constants.h, S_.period,
               S_.origin),
       aux_(st.aux), rates_(st.rates), bounds_(st.bounds), pairs_fresh_(st.pairs_fresh),
       heat_rate_to_held_(st.heat_rate_to_held), heat_to_held_(st.heat_to_held), t_(st.t), dt_(st.dt), dt_heat_(st.dt_heat),
