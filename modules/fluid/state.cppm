@@ -3,6 +3,7 @@
 module;
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 export module rime.fluid:state;
 export import rime.particles;
@@ -78,16 +79,21 @@ template <class F> void for_each_particle(std::size_t n, F&& f) {
 }
 
 // Calls term(pair) for every neighbour j of i, in the pair list's fixed order.
-// x: the positions the pair list was refreshed with.
-template <int D, class F>
-void for_each_pair(const PairList<D>& pl, const std::vector<Vec<D>>& x, const AuxFields<D>& aux, std::size_t i, F&& f) {
+// x: the positions the pair list was refreshed with; pairs with skip(j) true are passed over.
+template <int D, class F, class Skip>
+void for_each_pair(const PairList<D>& pl, const std::vector<Vec<D>>& x, const AuxFields<D>& aux, std::size_t i, F&& f, Skip&& skip) {
   const std::uint32_t b = pl.start[i], e = b + pl.count[i];
   for (std::uint32_t k = b; k < e; ++k) {
     const std::size_t j = pl.j[k];
+    if (skip(j)) continue;
     const Vec<D> xij = pl.xij(x, i, k);
     const Vec<D> gradW = pl.gradW(xij, k);
     f(Pair<D>{i, j, xij, xij.norm(), static_cast<double>(pl.W[k]), gradW, aux.L[i] * gradW});
   }
+}
+template <int D, class F>
+void for_each_pair(const PairList<D>& pl, const std::vector<Vec<D>>& x, const AuxFields<D>& aux, std::size_t i, F&& f) {
+  for_each_pair(pl, x, aux, i, std::forward<F>(f), [](std::size_t) { return false; });
 }
 
 }  // namespace rime

@@ -271,7 +271,11 @@ template <int D> template <class Interface> void Solver<D>::rates_sweep(bool flo
       });
       s.dv += S_.constants.g + SurfaceTension<D>{}.force(c, i, s);
     } else if (conducts) {
-      for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) { conduction(c, q, s); });
+      // between two temperature-held particles nothing evolves, and their fluxes cancel in the heat
+      // booked to held particles: most of an isothermal wall has no other pairs
+      const bool held = P_.T_held[i];
+      for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) { conduction(c, q, s); },
+                    [&](std::size_t j) { return held && P_.T_held[j]; });
     }
     rates_.drho[i] = s.drho;
     rates_.dv[i] = s.dv;
