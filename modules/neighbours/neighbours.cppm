@@ -121,8 +121,8 @@ public:
       }
       key[i] = static_cast<std::uint64_t>(g.linear(c)) * static_cast<std::uint64_t>(std::pow(sub, D)) + static_cast<std::uint64_t>(within);
     }
-    std::vector<std::uint32_t> order = g.order;  // by cell, then index: stable_sort keeps index order on ties
-    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+    std::vector<std::uint32_t> order = g.order;  // ties (one sub-cell) in index order
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] != key[b] ? key[a] < key[b] : a < b; });
     return order;
   }
 
