@@ -41,7 +41,6 @@ template <int D> struct PairList {
     for (auto c : count) n += c;
     return n;
   }
-  std::size_t bytes() const { return (start.size() + count.size() + j.size()) * 4 + (W.size() + dW.size()) * sizeof(float); }
 };
 
 template <int D> class NeighbourSearch {
@@ -103,10 +102,9 @@ public:
     for (std::uint32_t c = start_[i]; c < start_[i + 1]; ++c) f(cand_[c]);
   }
 
-  // The particles in cell order (cells row by row, particles in a cell by index): reordering the
-  // particles by it puts the neighbours of each near it in memory.
-  // Inside a cell the particles go row by row over quarter-cell sub-cells, so that the order does not
-  // depend on the order they came in.
+  // The particles in cell order (cells row by row; inside a cell, row by row over quarter-cell
+  // sub-cells, so that the order does not depend on the order they came in; ties by index):
+  // reordering the particles by it puts the neighbours of each near it in memory.
   std::vector<std::uint32_t> cell_order(const std::vector<Vec<D>>& x) const {
     const Grid g = make_grid(x);
     constexpr long sub = 4;
@@ -121,7 +119,7 @@ public:
       }
       key[i] = static_cast<std::uint64_t>(g.linear(c)) * static_cast<std::uint64_t>(std::pow(sub, D)) + static_cast<std::uint64_t>(within);
     }
-    std::vector<std::uint32_t> order = g.order;  // ties (one sub-cell) in index order
+    std::vector<std::uint32_t> order = g.order;  // by cell already: the sort only orders each cell
     std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] != key[b] ? key[a] < key[b] : a < b; });
     return order;
   }
