@@ -47,13 +47,17 @@ template <int D> struct Context {
   const AuxFields<D>& aux;
   const FluidConstants<D>& k;
   double W0;  // W(0), the self-contribution to kernel sums
+  const std::vector<double>& inv_rho;  // 1/rho_i of this evaluation: the pair terms multiply, not divide
+  double V(std::size_t j) const { return P.m[j] * inv_rho[j]; }  // V_j = m_j / rho_j
 };
 
 // One neighbour pair (i gathers from j), with the cached kernel values.
+// (r and W come first: after xij, the vectoriser merged xij[1] and r into one load that straddled two
+// stores and stalled the colour sweep on store forwarding.)
 template <int D> struct Pair {
   std::size_t i, j;
-  Vec<D> xij;      // x_i - x_j
   double r, W;
+  Vec<D> xij;      // x_i - x_j
   Vec<D> gradW;    // grad_i W_ij
   Vec<D> gradWc;   // L_i grad_i W_ij (eq. 10); equal to gradW without correction
 };
@@ -80,19 +84,20 @@ template <class F> void for_each_particle(std::size_t n, F&& f) {
 
 // Calls term(pair) for every neighbour j of i, in the pair list's fixed order.
 // x: the positions the pair list was refreshed with; pairs with skip(j) true are passed over.
+// Inlined so that the pair terms keep their sums in registers instead of memory.
 template <int D, class F, class Skip>
-void for_each_pair(const PairList<D>& pl, const std::vector<Vec<D>>& x, const AuxFields<D>& aux, std::size_t i, F&& f, Skip&& skip) {
+[[gnu::always_inline]] inline void for_each_pair(const PairList<D>& pl, const std::vector<Vec<D>>& x, const AuxFields<D>& aux, std::size_t i, F&& f, Skip&& skip) {
   const std::uint32_t b = pl.start[i], e = b + pl.count[i];
   for (std::uint32_t k = b; k < e; ++k) {
     const std::size_t j = pl.j[k];
     if (skip(j)) continue;
     const Vec<D> xij = pl.xij(x, i, k);
     const Vec<D> gradW = pl.gradW(xij, k);
-    f(Pair<D>{i, j, xij, xij.norm(), static_cast<double>(pl.W[k]), gradW, aux.L[i] * gradW});
+    f(Pair<D>{i, j, xij.norm(), static_cast<double>(pl.W[k]), xij, gradW, aux.L[i] * gradW});
   }
 }
 template <int D, class F>
-void for_each_pair(const PairList<D>& pl, const std::vector<Vec<D>>& x, const AuxFields<D>& aux, std::size_t i, F&& f) {
+[[gnu::always_inline]] inline void for_each_pair(const PairList<D>& pl, const std::vector<Vec<D>>& x, const AuxFields<D>& aux, std::size_t i, F&& f) {
   for_each_pair(pl, x, aux, i, std::forward<F>(f), [](std::size_t) { return false; });
 }
 

@@ -38,8 +38,8 @@ template <int D> struct ContactAngleNormal {
 
 // eq. 19: smoothed colour cbar_i = sum_j V_j c_j W_ij, the self term V_i c_i W(0) included.
 template <int D> struct SmoothedColour {
-  double operator()(const Context<D>& c, const Pair<D>& q) const { return c.P.V(q.j) * c.aux.c[q.j] * q.W; }
-  double self(const Context<D>& c, std::size_t i) const { return c.P.V(i) * c.aux.c[i] * c.W0; }
+  double operator()(const Context<D>& c, const Pair<D>& q) const { return c.V(q.j) * c.aux.c[q.j] * q.W; }
+  double self(const Context<D>& c, std::size_t i) const { return c.V(i) * c.aux.c[i] * c.W0; }
 };
 
 // eq. 20: n_i = sum_j V_j (cbar_j - cbar_i) grad^C_i W_ij; points into the liquid.
@@ -49,7 +49,7 @@ template <int D> struct SmoothedColour {
 // over four capillary times in the Laplace test); 0.2 already cuts real surface particles.
 template <int D> struct ColourGradient {
   Vec<D> operator()(const Context<D>& c, const Pair<D>& q) const {
-    return q.gradWc * (c.P.V(q.j) * (c.aux.cbar[q.j] - c.aux.cbar[q.i]));
+    return q.gradWc * (c.V(q.j) * (c.aux.cbar[q.j] - c.aux.cbar[q.i]));
   }
   static Vec<D> unit(const Vec<D>& n, double h, double epsilon) {
     const double a = n.norm();
@@ -72,14 +72,14 @@ template <int D> struct SurfaceTension {
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& nh = c.aux.nhat;
     if (c.P.kind[q.j] == Kind::wall || nh[q.i].isZero() || nh[q.j].isZero()) return;
-    s.kappa += c.P.V(q.j) * (nh[q.j] - nh[q.i]).dot(q.gradWc);
-    s.shepard += c.P.V(q.j) * q.W;
+    s.kappa += c.V(q.j) * (nh[q.j] - nh[q.i]).dot(q.gradWc);
+    s.shepard += c.V(q.j) * q.W;
   }
   // Next to a wall, the part of the force that pushes into the wall is taken by the wall's reaction
   // (without this, contact-line particles at angles below 90 degrees are driven through the wall).
   Vec<D> force(const Context<D>& c, std::size_t i, const RateSum<D>& s) const {
     if (c.aux.nhat[i].isZero()) return Vec<D>::Zero();
-    const double kappa = s.kappa / (s.shepard + c.P.V(i) * c.W0);
+    const double kappa = s.kappa / (s.shepard + c.V(i) * c.W0);
     Vec<D> f = c.aux.n[i] * (-2.0 * c.k.sigma / c.P.rho[i] * kappa);
     const Vec<D>& n_w = c.aux.wall_normal[i];
     if (!n_w.isZero()) f -= n_w * std::min(0.0, f.dot(n_w));
@@ -107,7 +107,7 @@ template <int D> struct VelocityCorrection {
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& P = c.P;
     if (P.kind[q.j] != Kind::fluid) return;
-    s.dx += (P.v[q.i] - P.v[q.j]) * (-beta * P.m[q.j] * q.W / (0.5 * (P.rho[q.i] + P.rho[q.j])));
+    s.dx += (P.v[q.i] - P.v[q.j]) * (-beta * P.m[q.j] * q.W * inverse_mean_density(c, q));
   }
 };
 

@@ -15,6 +15,13 @@ template <int D> struct RateSum {
   Vec<D> dx = Vec<D>::Zero();  // correction of the advection velocity (eq. 34)
 };
 
+// 1/(|x_ij|^2 + 0.01 h^2) and 1/((rho_i + rho_j)/2), shared by several terms: written once, the
+// compiler computes each once a pair.
+template <int D> double softened_inverse_r2(const Pair<D>& q, double h) { return 1.0 / (q.r * q.r + 0.01 * h * h); }
+template <int D> double inverse_mean_density(const Context<D>& c, const Pair<D>& q) {
+  return 1.0 / (0.5 * (c.P.rho[q.i] + c.P.rho[q.j]));
+}
+
 // eq. 7: p = c^2 (rho - rho_0)
 inline double equation_of_state(double rho, double rho0, double c0) { return c0 * c0 * (rho - rho0); }
 
@@ -22,7 +29,7 @@ inline double equation_of_state(double rho, double rho0, double c0) { return c0 
 template <int D> struct Continuity {
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& P = c.P;
-    s.drho += P.rho[q.i] * P.V(q.j) * (P.v[q.i] - P.v[q.j]).dot(q.gradWc);
+    s.drho += P.rho[q.i] * c.V(q.j) * (P.v[q.i] - P.v[q.j]).dot(q.gradWc);
   }
 };
 
@@ -36,7 +43,7 @@ template <int D> struct DensityDiffusion {
     if (c.P.kind[q.j] != Kind::fluid) return;
     const double hydro = c.k.rho0 * c.k.g.dot(q.xij) / (c.k.c0 * c.k.c0);
     const double psi = 2.0 * ((c.P.rho[q.i] - c.P.rho[q.j]) - hydro) / (q.r * q.r);
-    s.drho += delta * c.k.h * c.k.c0 * c.P.V(q.j) * psi * q.xij.dot(q.gradWc);
+    s.drho += delta * c.k.h * c.k.c0 * c.V(q.j) * psi * q.xij.dot(q.gradWc);
   }
 };
 
@@ -45,7 +52,7 @@ template <int D> struct DensityDiffusion {
 template <int D> struct PressureGradient {
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& P = c.P;
-    s.dv -= q.gradW * (P.m[q.j] * (P.p[q.i] + P.p[q.j]) / (P.rho[q.i] * P.rho[q.j]));
+    s.dv -= q.gradW * (P.m[q.j] * (P.p[q.i] + P.p[q.j]) * (c.inv_rho[q.i] * c.inv_rho[q.j]));
   }
 };
 
@@ -58,8 +65,8 @@ template <int D> struct ArtificialViscosity {
     const double vx = (P.v[q.i] - P.v[q.j]).dot(q.xij);
     if (vx >= 0.0) return;
     const double h = c.k.h;
-    const double phi = h * vx / (q.r * q.r + 0.01 * h * h);
-    const double Pi = -alpha * c.k.c0 * phi / (0.5 * (P.rho[q.i] + P.rho[q.j]));
+    const double phi = h * vx * softened_inverse_r2(q, h);
+    const double Pi = -alpha * c.k.c0 * phi * inverse_mean_density(c, q);
     s.dv -= q.gradW * (P.m[q.j] * Pi);
   }
 };
@@ -69,8 +76,8 @@ template <int D> struct ArtificialViscosity {
 template <int D> struct LaminarViscosity {
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& P = c.P;
-    const double F = q.xij.dot(q.gradW) / (q.r * q.r + 0.01 * c.k.h * c.k.h);
-    s.dv += (P.v[q.i] - P.v[q.j]) * (P.m[q.j] * 2.0 * c.k.mu / (P.rho[q.i] * P.rho[q.j]) * F);
+    const double F = q.xij.dot(q.gradW) * softened_inverse_r2(q, c.k.h);
+    s.dv += (P.v[q.i] - P.v[q.j]) * (P.m[q.j] * 2.0 * c.k.mu * (c.inv_rho[q.i] * c.inv_rho[q.j]) * F);
   }
 };
 

@@ -7,6 +7,7 @@ module;
 #include <cmath>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -83,11 +84,11 @@ public:
   void evaluate(bool flow);
 
 private:
-  Context<D> context() const { return {P_, aux_, S_.constants, W0_}; }
+  Context<D> context() const { return {P_, aux_, S_.constants, W0_, inv_rho_}; }
   void solid_sweep();
   void colour_sweep();
   void normal_sweep();
-  template <class Interface> void rates_sweep(bool flow);
+  template <class Interface, bool surface, bool viscous> void rates_sweep(bool flow);
   void thermo_update() {
     const Stopwatch watch(times_.update);
     if (S_.options.heat) update_thermodynamic_state(P_, S_.materials, aux_.lambda, lambda_ice_);
@@ -108,6 +109,7 @@ private:
   TimeStepBounds bounds_;
   std::vector<Vec<D>> x0_, v0_;
   std::vector<double> rho0_, e0_;
+  std::vector<double> inv_rho_;  // 1/rho of the current evaluation (derived: not part of the saved state)
   std::vector<Kind> kind0_;
   bool last_step_flow_ = true;
   ImplicitSolve solve_{};
@@ -163,8 +165,10 @@ Solver<D>::Solver(SolverSetup<D> setup, const SolverState<D>& st)
 
 template <int D> void Solver<D>::evaluate(bool flow) {
   const auto& k = S_.constants;
+  inv_rho_.resize(P_.size());
   for_each_particle(P_.size(), [&](std::size_t i) {
     if (P_.kind[i] == Kind::fluid) P_.p[i] = equation_of_state(P_.rho[i], k.rho0, k.c0);
+    inv_rho_[i] = 1.0 / P_.rho[i];
   });
   if (flow || !pairs_fresh_) {  // in the heat stage nothing moves: the pair cache stays valid
     const Stopwatch watch(times_.neighbours);
@@ -174,12 +178,21 @@ template <int D> void Solver<D>::evaluate(bool flow) {
   }
   if (flow) {
     { const Stopwatch watch(times_.wall_sweep); solid_sweep(); }
-    { const Stopwatch watch(times_.colour_sweep); colour_sweep(); }
+    // the correction matrices, smoothed colour and wall normals serve kernel correction and surface tension only
+    if (S_.options.kernel_correction || k.sigma > 0.0) { const Stopwatch watch(times_.colour_sweep); colour_sweep(); }
     if (k.sigma > 0.0) { const Stopwatch watch(times_.normal_sweep); normal_sweep(); }
   }
   const Stopwatch watch(times_.rates_sweep);
-  if (S_.options.interface == InterfaceConductance::harmonic) rates_sweep<HarmonicInterface>(flow);
-  else rates_sweep<ArithmeticInterface>(flow);
+  // the terms are chosen here, once, not by branches in the pair loop
+  const auto with = [](bool on, auto next) { on ? next(std::true_type{}) : next(std::false_type{}); };
+  with(S_.options.interface == InterfaceConductance::harmonic, [&](auto harmonic) {
+    with(k.sigma > 0.0, [&](auto surface) {
+      with(k.mu > 0.0, [&](auto viscous) {
+        using Interface = std::conditional_t<harmonic, HarmonicInterface, ArithmeticInterface>;
+        rates_sweep<Interface, surface, viscous>(flow);
+      });
+    });
+  });
 }
 
 // Sweep 1, wall and ice particles: Adami pressure and (with surface tension) the wetting colour.
@@ -193,7 +206,7 @@ template <int D> void Solver<D>::solid_sweep() {
     double cover = 0.0;
     for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) {
       WallPressure<D>{}(c, q, s);
-      if (P_.kind[q.j] != Kind::wall) cover += P_.V(q.j) * q.W;
+      if (P_.kind[q.j] != Kind::wall) cover += c.V(q.j) * q.W;
     });
     p[i] = WallPressure<D>::pressure(s);
     colour[i] = P_.kind[i] == Kind::ice || S_.options.wetting == WettingModel::contact_angle_normal ? 1.0 : wet.colour(cover);
@@ -203,6 +216,7 @@ template <int D> void Solver<D>::solid_sweep() {
     if (is_solid(P_.kind[i])) {
       P_.p[i] = p[i];
       P_.rho[i] = k.rho0 + p[i] / (k.c0 * k.c0);
+      inv_rho_[i] = 1.0 / P_.rho[i];
       aux_.c[i] = colour[i];
     }
 }
@@ -217,9 +231,12 @@ template <int D> void Solver<D>::colour_sweep() {
     double cbar = colour ? SmoothedColour<D>{}.self(c, i) : 0.0, wall_cover = 0.0;
     Vec<D> wall_grad = Vec<D>::Zero();
     for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) {
-      B -= q.gradW * q.xij.transpose() * P_.V(q.j);
+      // element by element: Eigen's outer product went through a stack copy of the pair and stalled
+      const double Vj = c.V(q.j);
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) B(a, b) -= q.gradW[a] * q.xij[b] * Vj;
       if (colour) cbar += SmoothedColour<D>{}(c, q);
-      if (P_.kind[q.j] == Kind::wall) { wall_cover += P_.V(q.j) * q.W; wall_grad -= q.gradW * P_.V(q.j); }
+      if (P_.kind[q.j] == Kind::wall) { wall_cover += c.V(q.j) * q.W; wall_grad -= q.gradW * c.V(q.j); }
     });
     // within about 2h of a wall: its outward normal, from the gradient of the wall's Shepard sum
     aux_.wall_normal[i] = wall_cover > 0.05 && wall_grad.norm() > 0.0 ? Vec<D>(wall_grad / wall_grad.norm()) : Vec<D>::Zero();
@@ -250,12 +267,18 @@ template <int D> void Solver<D>::normal_sweep() {
 }
 
 // Sweep 4: the rates of density, velocity and enthalpy (eq. 12-17, 22-28, 6/14).
-template <int D> template <class Interface> void Solver<D>::rates_sweep(bool flow) {
+// Laminar viscosity only where mu > 0, surface tension only where sigma > 0.
+template <int D> template <class Interface, bool surface, bool viscous> void Solver<D>::rates_sweep(bool flow) {
   const auto c = context();
   const auto& o = S_.options;
-  const auto flow_terms = std::make_tuple(Continuity<D>{}, DensityDiffusion<D>{o.delta}, PressureGradient<D>{},
-                                          ArtificialViscosity<D>{o.alpha_pi}, LaminarViscosity<D>{},
-                                          WallRepulsion<D>{}, SurfaceTension<D>{}, VelocityCorrection<D>{o.beta_xsph});
+  const auto optional = [](auto on, auto term) {
+    if constexpr (decltype(on)::value) return std::make_tuple(term);
+    else return std::tuple<>{};
+  };
+  const auto flow_terms = std::tuple_cat(
+      std::make_tuple(Continuity<D>{}, DensityDiffusion<D>{o.delta}, PressureGradient<D>{}, ArtificialViscosity<D>{o.alpha_pi}),
+      optional(std::bool_constant<viscous>{}, LaminarViscosity<D>{}), std::make_tuple(WallRepulsion<D>{}),
+      optional(std::bool_constant<surface>{}, SurfaceTension<D>{}), std::make_tuple(VelocityCorrection<D>{o.beta_xsph}));
   const HeatConduction<D, Interface> conduction{};
   const WorkTerms<D> work{};
   const bool heat = o.heat, work_on = o.heat && o.work_terms;
@@ -264,12 +287,15 @@ template <int D> template <class Interface> void Solver<D>::rates_sweep(bool flo
     const bool liquid = P_.kind[i] == Kind::fluid;
     const bool conducts = heat;  // held particles too: their rate books the heat they take in
     if (flow && liquid) {
-      for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) {
-        std::apply([&](const auto&... term) { (term(c, q, s), ...); }, flow_terms);
+      for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) __attribute__((always_inline)) {
+        [&]<std::size_t... t>(std::index_sequence<t...>) __attribute__((always_inline)) {
+          (std::get<t>(flow_terms)(c, q, s), ...);
+        }(std::make_index_sequence<std::tuple_size_v<decltype(flow_terms)>>{});
         if (conducts) conduction(c, q, s);
         if (work_on) work(c, q, s);
       });
-      s.dv += S_.constants.g + SurfaceTension<D>{}.force(c, i, s);
+      s.dv += S_.constants.g;
+      if constexpr (surface) s.dv += SurfaceTension<D>{}.force(c, i, s);
     } else if (conducts) {
       // between two temperature-held particles nothing evolves, and their fluxes cancel in the heat
       // booked to held particles: most of an isothermal wall has no other pairs

@@ -10,12 +10,16 @@ export import rime.math;
 
 export namespace rime {
 
+// W and the gradient factor of a pair at once (what the pair cache stores).
+struct KernelValues { double W, dW; };
+
 template <class K, int D>
 concept SmoothingKernel = requires(const K k, double r, Vec<D> xij) {
   { k.support() } -> std::convertible_to<double>;
   { k.W(r) } -> std::convertible_to<double>;
   { k.gradW(xij, r) } -> std::convertible_to<Vec<D>>;
   { k.gradW_factor(r, r) } -> std::convertible_to<double>;
+  { k.values(r) } -> std::same_as<KernelValues>;  // from r^2, inside the support
 };
 
 // eq. 3: W(R, h) = alpha_d exp(-R^2), R = r/h, alpha_d = 1/(pi h^2) in 2-D and 1/(pi^1.5 h^3) in 3-D.
@@ -25,7 +29,8 @@ template <int D> struct Gaussian {
   double h;
   double alpha_d;
   static constexpr double cutoff = 3.0;
-  explicit Gaussian(double h_) : h(h_), alpha_d(alpha()) {}
+  double inv_h2;
+  explicit Gaussian(double h_) : h(h_), alpha_d(alpha()), inv_h2(1.0 / (h_ * h_)) {}
   static double inside_fraction() {
     if constexpr (D == 2) return 1.0 - std::exp(-9.0);
     else return std::erf(3.0) - 6.0 * std::exp(-9.0) / std::sqrt(pi);
@@ -39,13 +44,18 @@ template <int D> struct Gaussian {
   // grad_i W_ij = dW/dr x_ij / r = -2 x_ij W / h^2 (x_ij = x_i - x_j); the factor from W(r) known
   double gradW_factor(double, double w) const { return -2.0 * w / (h * h); }
   Vec<D> gradW(const Vec<D>& xij, double r) const { return xij * gradW_factor(r, W(r)); }
+  KernelValues values(double r2) const {  // no square root and no division: the pair refresh's hot loop
+    const double w = alpha_d * std::exp(-r2 * inv_h2);
+    return {w, -2.0 * w * inv_h2};
+  }
 };
 
 // Wendland C2: W = alpha (1 - q/2)^4 (2q + 1), q = r/h < 2; alpha = 7/(4 pi h^2) in 2-D, 21/(16 pi h^3) in 3-D.
 template <int D> struct WendlandC2 {
   double h;
   double alpha_d;
-  explicit WendlandC2(double h_) : h(h_), alpha_d(alpha()) {}
+  double inv_h;
+  explicit WendlandC2(double h_) : h(h_), alpha_d(alpha()), inv_h(1.0 / h_) {}
   double alpha() const { return D == 2 ? 7.0 / (4.0 * pi * h * h) : 21.0 / (16.0 * pi * h * h * h); }
   double support() const { return 2.0 * h; }
   double W(double r) const {
@@ -62,6 +72,10 @@ template <int D> struct WendlandC2 {
     return -5.0 * alpha_d * s * s * s / (h * h);
   }
   Vec<D> gradW(const Vec<D>& xij, double r) const { return xij * gradW_factor(r, 0.0); }
+  KernelValues values(double r2) const {
+    const double q = std::sqrt(r2) * inv_h, s = 1.0 - 0.5 * q, s3 = s * s * s;
+    return {alpha_d * s3 * s * (2.0 * q + 1.0), -5.0 * alpha_d * s3 * inv_h * inv_h};
+  }
 };
 
 template <int D> using AnyKernel = std::variant<Gaussian<D>, WendlandC2<D>>;

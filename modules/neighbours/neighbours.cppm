@@ -80,17 +80,17 @@ public:
     out.period = period_;
     out.W.resize(cand_.size());
     out.dW.resize(cand_.size());
-    const double support = kernel.support();
+    const double support2 = kernel.support() * kernel.support();
+    const K kern = kernel;  // a local copy: its constants stay in registers
 #pragma omp parallel for schedule(dynamic, 64)
     for (std::size_t i = 0; i < n; ++i) {
       std::uint32_t k = start_[i];
       for (std::uint32_t c = start_[i]; c < start_[i + 1]; ++c) {
         const std::uint32_t jj = cand_[c];
-        const Vec<D> xij = separation(x[i], x[jj]);
-        const double rij = xij.norm();
-        if (rij >= support) continue;
-        const double w = kernel.W(rij);
-        out.j[k] = jj; out.W[k] = static_cast<float>(w); out.dW[k] = static_cast<float>(kernel.gradW_factor(rij, w));
+        const double r2 = separation(x[i], x[jj]).squaredNorm();
+        if (r2 >= support2) continue;
+        const KernelValues w = kern.values(r2);
+        out.j[k] = jj; out.W[k] = static_cast<float>(w.W); out.dW[k] = static_cast<float>(w.dW);
         ++k;
       }
       out.count[i] = k - start_[i];

@@ -11,24 +11,25 @@ export namespace rime {
 // eq. 29-30: specific enthalpy e (J/kg, zero for solid at T_s) with a solid branch c_s, an apparent heat
 // capacity (c_s + c_l)/2 + L/(T_l - T_s) over the mushy range [T_s, T_l], and a liquid branch c_l.
 // T(e) and e(T) are exact inverses; a material without phase change has L = 0 and c_s = c_l.
+// (Member functions in a module interface are not implicitly inline: `inline` lets the sweeps inline them.)
 struct EnthalpyCurve {
   double c_s, c_l, L, T_s, T_l;  // J/(kg K), J/(kg K), J/kg, C, C
 
-  double c_mushy() const { return 0.5 * (c_s + c_l) + L / (T_l - T_s); }
-  double e_solidus() const { return 0.0; }
-  double e_liquidus() const { return c_mushy() * (T_l - T_s); }
-  double enthalpy(double T) const {
+  inline double c_mushy() const { return 0.5 * (c_s + c_l) + L / (T_l - T_s); }
+  inline double e_solidus() const { return 0.0; }
+  inline double e_liquidus() const { return c_mushy() * (T_l - T_s); }
+  inline double enthalpy(double T) const {
     if (T <= T_s) return c_s * (T - T_s);
     if (T < T_l) return c_mushy() * (T - T_s);
     return e_liquidus() + c_l * (T - T_l);
   }
-  double temperature(double e) const {
+  inline double temperature(double e) const {
     if (e <= 0.0) return T_s + e / c_s;
     if (e < e_liquidus()) return T_s + e / c_mushy();
     return T_l + (e - e_liquidus()) / c_l;
   }
   // Liquid fraction: 0 below T_s, 1 above T_l, linear in T (and in e) across the mushy range.
-  double liquid_fraction(double e) const { return std::clamp(e / e_liquidus(), 0.0, 1.0); }
+  inline double liquid_fraction(double e) const { return std::clamp(e / e_liquidus(), 0.0, 1.0); }
 };
 
 struct Material {
@@ -38,7 +39,7 @@ struct Material {
   double lambda_s;  // W/(m K), solid phase (ice for water)
   double lambda_l;  // W/(m K), liquid phase
   EnthalpyCurve curve;
-  double conductivity(double liquid_fraction) const {
+  inline double conductivity(double liquid_fraction) const {
     return lambda_s + liquid_fraction * (lambda_l - lambda_s);
   }
 };

@@ -14,13 +14,14 @@ export namespace rime {
 // `held` is the conductance to a particle whose temperature is held (an isothermal wall): for the
 // harmonic form the wall is a perfect conductor (lambda_w -> infinity: 4 lambda_i), so the Dirichlet
 // face lies halfway between the particle layers; the paper's form keeps the wall's own conductivity.
+// (`inline`: in a module interface an in-class definition is not, and the rates sweep calls these per pair.)
 struct ArithmeticInterface {
-  static double conductance(double a, double b) { return a + b; }
-  static double held(double a, double wall) { return a + wall; }
+  inline static double conductance(double a, double b) { return a + b; }
+  inline static double held(double a, double wall) { return a + wall; }
 };
 struct HarmonicInterface {
-  static double conductance(double a, double b) { return a + b > 0.0 ? 4.0 * a * b / (a + b) : 0.0; }
-  static double held(double a, double) { return 4.0 * a; }
+  inline static double conductance(double a, double b) { return a + b > 0.0 ? 4.0 * a * b / (a + b) : 0.0; }
+  inline static double held(double a, double) { return 4.0 * a; }
 };
 
 // eq. 6/14, conduction, read with the paper's grad_j W (so with grad_i W its leading minus goes):

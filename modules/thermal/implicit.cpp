@@ -49,7 +49,7 @@ ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pl, co
   for (std::size_t i = 0; i < n; ++i)
     for (auto p = pl.start[i]; p < pl.start[i] + pl.count[i]; ++p) {
       const Vec<D> xij = pl.xij(P.x, i, p);
-      const Pair<D> q{i, pl.j[p], xij, xij.norm(), static_cast<double>(pl.W[p]), pl.gradW(xij, p), pl.gradW(xij, p)};
+      const Pair<D> q{i, pl.j[p], xij.norm(), static_cast<double>(pl.W[p]), xij, pl.gradW(xij, p), pl.gradW(xij, p)};
       geometry[p] = HeatConduction<D, Interface>::geometry(P, h, q);
     }
   Eigen::VectorXd T(n), b(n), C(n);
@@ -74,7 +74,7 @@ ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pl, co
       int k = row + 1;
       for (auto p = pl.start[i]; p < pl.start[i] + pl.count[i]; ++p, ++k) {
         const std::size_t j = pl.j[p];
-        const Pair<D> q{i, j, Vec<D>::Zero(), 0.0, 0.0, Vec<D>::Zero(), Vec<D>::Zero()};  // conductance reads i, j only
+        const Pair<D> q{i, j, 0.0, 0.0, Vec<D>::Zero(), Vec<D>::Zero(), Vec<D>::Zero()};  // conductance reads i, j only
         const double G = dt * (geometry[p] * HeatConduction<D, Interface>::conductance(P, lambda, q));
         diagonal += G;
         if (P.T_held[j]) { value[k] = 0.0; rhs += G * P.T[j]; } else value[k] = -G;
