@@ -139,8 +139,9 @@ RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile st
     output_watch.reset();
     if (!a.quiet && (wall() >= next_print || last)) {
       const double progress = std::max(s.obs.frozen_fraction, s.stage == Stage::flow ? 0.0 : 0.01);
-      const double eta = progress > 0.01 ? wall() * (1.0 - progress) / progress : std::numeric_limits<double>::quiet_NaN();
-      fmt::print("  t = {:9.4e} s  step {:7d}  {:5}  spreading {:5.2f}  frozen {:5.1f} %  wall {:6.1f} s  ETA {:6.1f} s\n", s.t, s.step,
+      // the time to freeze is unknown until freezing is under way
+      const std::string eta = progress > 0.01 ? fmt::format("{:6.1f} s", wall() * (1.0 - progress) / progress) : "     - ";
+      fmt::print("  t = {:9.4e} s  step {:7d}  {:5}  spreading {:5.2f}  frozen {:5.1f} %  wall {:6.1f} s  ETA {}\n", s.t, s.step,
                  s.stage == Stage::flow ? "flow" : "heat", s.obs.spreading, 100.0 * s.obs.frozen_fraction, wall(), eta);
       next_print = wall() + 2.0;
     }

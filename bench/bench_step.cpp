@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // One full flow step (two force evaluations) of a 2-D dam break in two configurations: the paper's
 // (Gaussian, h = 1.3 dx, kernel correction) and one matched to DualSPHysics' 2-D dam-break example
-// (Wendland C2, h = sqrt(2) dx, alpha = 0.02, delta = 0.1, no correction, no surface tension, no heat).
+// (Wendland C2, h = sqrt(2) dx, alpha = 0.02, delta = 0.1, no correction, no surface tension, no laminar
+// viscosity, no heat).
 // Column 1 m x 2 m in a 4 m tank; N is set through the spacing. Counter: particle-steps per second.
 #include <benchmark/benchmark.h>
 #include <cmath>
@@ -29,6 +30,7 @@ Case<2> dam_break(long target_particles, bool peer) {
     c.model.h_over_dx = std::sqrt(2.0);
     c.model.alpha_pi = 0.02;
     c.model.kernel_correction = false;
+    c.materials[0].mu = 0.0;  // the peer's example has artificial viscosity only (ViscoTreatment 1)
   }
   const double dx = c.dx;
   const int L = peer ? 2 : wall_layers(Gaussian<2>{c.model.h_over_dx * dx}.support(), dx);

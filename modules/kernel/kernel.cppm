@@ -3,6 +3,8 @@
 module;
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <variant>
 export module rime.kernel;
@@ -12,6 +14,32 @@ export namespace rime {
 
 // W and the gradient factor of a pair at once (what the pair cache stores).
 struct KernelValues { double W, dW; };
+
+// exp(-s), 0 <= s < 16, without a libm call (the pair refresh evaluates one a candidate pair, twice a
+// step): exp(-s) = exp(-k/64) exp(-f) with k = floor(64 s) from a table and f = s - k/64 < 1/64 by its
+// Taylor series to f^6 (remainder < f^7/7! < 5e-17). Relative error a few 1e-16; the pair cache
+// stores W in single precision anyway.
+class NegativeExp {
+public:
+  static constexpr int per_unit = 64, units = 16;
+  inline static const NegativeExp& table() {
+    static const NegativeExp t;
+    return t;
+  }
+  inline double operator()(double s) const {  // inline: not implicit in a module interface
+    const int k = std::min(static_cast<int>(s * per_unit), per_unit * units);
+    const double f = s - k * (1.0 / per_unit);  // exact: k/64 is a short binary fraction
+    // Horner with the coefficients 1/n! folded at compile time (dividing by 3, 5, 6 would not be)
+    const double p = 1.0 + f * (-1.0 + f * (1.0 / 2 + f * (-1.0 / 6 + f * (1.0 / 24 + f * (-1.0 / 120 + f * (1.0 / 720))))));
+    return value_[k] * p;
+  }
+
+private:
+  NegativeExp() {
+    for (int k = 0; k <= per_unit * units; ++k) value_[k] = std::exp(-static_cast<double>(k) / per_unit);
+  }
+  std::array<double, per_unit * units + 1> value_;
+};
 
 template <class K, int D>
 concept SmoothingKernel = requires(const K k, double r, Vec<D> xij) {
@@ -30,7 +58,8 @@ template <int D> struct Gaussian {
   double alpha_d;
   static constexpr double cutoff = 3.0;
   double inv_h2;
-  explicit Gaussian(double h_) : h(h_), alpha_d(alpha()), inv_h2(1.0 / (h_ * h_)) {}
+  const NegativeExp* exp_neg;
+  explicit Gaussian(double h_) : h(h_), alpha_d(alpha()), inv_h2(1.0 / (h_ * h_)), exp_neg(&NegativeExp::table()) {}
   static double inside_fraction() {
     if constexpr (D == 2) return 1.0 - std::exp(-9.0);
     else return std::erf(3.0) - 6.0 * std::exp(-9.0) / std::sqrt(pi);
@@ -45,7 +74,7 @@ template <int D> struct Gaussian {
   double gradW_factor(double, double w) const { return -2.0 * w / (h * h); }
   Vec<D> gradW(const Vec<D>& xij, double r) const { return xij * gradW_factor(r, W(r)); }
   KernelValues values(double r2) const {  // no square root and no division: the pair refresh's hot loop
-    const double w = alpha_d * std::exp(-r2 * inv_h2);
+    const double w = alpha_d * (*exp_neg)(r2 * inv_h2);
     return {w, -2.0 * w * inv_h2};
   }
 };

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_floating_point.hpp>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 import rime;
@@ -61,4 +62,34 @@ TEST_CASE("the kernel gradient is antisymmetric and matches a finite difference"
   }
   CHECK(g.W(3.0) == 0.0);
   CHECK(w.W(2.0) == 0.0);
+}
+
+TEST_CASE("the pair cache's kernel values from r^2 agree with W(r) and W'(r)/r", "[kernel]") {
+  const Gaussian<2> g{1.3e-4};
+  const WendlandC2<3> w{1.3e-4};
+  double worst = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    const double r = 2.99 * 1.3e-4 * (k + 0.5) / 3000.0;  // inside both supports' ranges below
+    const KernelValues gv = g.values(r * r);
+    worst = std::max(worst, std::abs(gv.W / g.W(r) - 1.0));
+    worst = std::max(worst, std::abs(gv.dW / g.gradW_factor(r, g.W(r)) - 1.0));
+    if (r < w.support()) {
+      const KernelValues wv = w.values(r * r);
+      // near the edge (1 - q/2)^4 cancels: compare against the kernel's own scale
+      CHECK_THAT(wv.W, WithinAbs(w.W(r), 1e-13 * w.W(0.0)));
+      CHECK_THAT(wv.dW, WithinAbs(w.gradW_factor(r, 0.0), 1e-13 * std::abs(w.gradW_factor(0.0, 0.0))));
+    }
+  }
+  CHECK(worst < 1e-14);  // the table exp: a few 1e-16 (single precision, 6e-8, is what the cache keeps)
+}
+
+TEST_CASE("the tabulated exp(-s) is accurate to a few units in the last place over the kernel's range", "[kernel]") {
+  const NegativeExp& e = NegativeExp::table();
+  double worst = 0.0;
+  for (int k = 0; k <= 100000; ++k) {
+    const double s = 16.0 * k / 100000.0 * (1.0 - 1e-12);
+    worst = std::max(worst, std::abs(e(s) / std::exp(-s) - 1.0));
+  }
+  CHECK(worst < 2e-15);
+  CHECK(e(0.0) == 1.0);
 }
