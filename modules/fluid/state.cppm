@@ -93,7 +93,7 @@ template <int D, class F, class Skip>
     if (skip(j)) continue;
     const Vec<D> xij = pl.xij(x, i, k);
     const Vec<D> gradW = pl.gradW(xij, k);
-    f(Pair<D>{i, j, xij.norm(), static_cast<double>(pl.W[k]), xij, gradW, aux.L[i] * gradW});
+    f(Pair<D>{i, j, xij.norm(), pl.kernel(k), xij, gradW, aux.L[i] * gradW});
   }
 }
 template <int D, class F>

@@ -48,6 +48,7 @@ concept SmoothingKernel = requires(const K k, double r, Vec<D> xij) {
   { k.gradW(xij, r) } -> std::convertible_to<Vec<D>>;
   { k.gradW_factor(r, r) } -> std::convertible_to<double>;
   { k.values(r) } -> std::same_as<KernelValues>;  // from r^2, inside the support
+  { k.W_per_dW() } -> std::convertible_to<double>;  // W / (W'/r) where that is a constant, else 0
 };
 
 // eq. 3: W(R, h) = alpha_d exp(-R^2), R = r/h, alpha_d = 1/(pi h^2) in 2-D and 1/(pi^1.5 h^3) in 3-D.
@@ -73,6 +74,7 @@ template <int D> struct Gaussian {
   // grad_i W_ij = dW/dr x_ij / r = -2 x_ij W / h^2 (x_ij = x_i - x_j); the factor from W(r) known
   double gradW_factor(double, double w) const { return -2.0 * w / (h * h); }
   Vec<D> gradW(const Vec<D>& xij, double r) const { return xij * gradW_factor(r, W(r)); }
+  double W_per_dW() const { return -0.5 * h * h; }
   KernelValues values(double r2) const {  // no square root and no division: the pair refresh's hot loop
     const double w = alpha_d * (*exp_neg)(r2 * inv_h2);
     return {w, -2.0 * w * inv_h2};
@@ -101,6 +103,7 @@ template <int D> struct WendlandC2 {
     return -5.0 * alpha_d * s * s * s / (h * h);
   }
   Vec<D> gradW(const Vec<D>& xij, double r) const { return xij * gradW_factor(r, 0.0); }
+  double W_per_dW() const { return 0.0; }
   KernelValues values(double r2) const {
     const double q = std::sqrt(r2) * inv_h, s = 1.0 - 0.5 * q, s3 = s * s * s;
     return {alpha_d * s3 * s * (2.0 * q + 1.0), -5.0 * alpha_d * s3 * inv_h * inv_h};

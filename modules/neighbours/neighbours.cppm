@@ -24,15 +24,19 @@ template <int D> Vec<D> minimum_image(Vec<D> d, const Vec<D>& period) {
 
 // Per-pair cache in CSR layout: the pairs of particle i sit at [start[i], start[i] + count[i]).
 // Pair lists are full (j sees i and i sees j) so every sweep is a gather: deterministic, no atomics.
-// 12 bytes a pair: x_ij is recomputed from the positions (a subtraction; the sweeps read x_j's
-// neighbourhood anyway) and the kernel values are stored in single precision. Both directions of a
-// pair round the same double to the same float, so the antisymmetric sums still conserve momentum and
-// energy to round-off; the relative rounding, 6e-8, is far below the kernel's own discretisation error.
+// 12 bytes a pair (8 for the Gaussian): x_ij is recomputed from the positions (a subtraction; the
+// sweeps read x_j's neighbourhood anyway) and the kernel values are stored in single precision. Both
+// directions of a pair round the same double to the same float, so the antisymmetric sums still
+// conserve momentum and energy to round-off; the relative rounding, 6e-8, is far below the kernel's
+// own discretisation error. A kernel whose W is a constant times W'/r (the Gaussian: W = -h^2/2 W'/r)
+// stores W'/r only.
 template <int D> struct PairList {
   std::vector<std::uint32_t> start, count, j;
-  std::vector<float> W;
+  std::vector<float> W;       // empty where W_per_dW != 0
   std::vector<float> dW;      // grad_i W_ij = x_ij dW (uncorrected)
+  double W_per_dW = 0.0;
   Vec<D> period = Vec<D>::Zero();
+  double kernel(std::size_t k) const { return W_per_dW != 0.0 ? W_per_dW * static_cast<double>(dW[k]) : static_cast<double>(W[k]); }
   // x_i - x_j for slot k of particle i, from the positions the list was refreshed with
   Vec<D> xij(const std::vector<Vec<D>>& x, std::size_t i, std::size_t k) const { return minimum_image<D>(x[i] - x[j[k]], period); }
   Vec<D> gradW(const Vec<D>& xij, std::size_t k) const { return xij * static_cast<double>(dW[k]); }
@@ -71,29 +75,46 @@ public:
 
   void build(const std::vector<Vec<D>>& x);
 
-  // Writes r, W and grad W for every candidate pair within the kernel support.
+  // Writes j, W and grad W for every candidate pair within the kernel support, packed: a first pass
+  // counts them (r^2 only), so the cache holds pairs, not candidates (the skin's 15-30 % more).
   template <class K> void refresh(const std::vector<Vec<D>>& x, const K& kernel, PairList<D>& out) const {
     const std::size_t n = x.size();
-    out.start = start_;
-    out.count.assign(n, 0);
-    out.j.resize(cand_.size());
-    out.period = period_;
-    out.W.resize(cand_.size());
-    out.dW.resize(cand_.size());
     const double support2 = kernel.support() * kernel.support();
     const K kern = kernel;  // a local copy: its constants stay in registers
+    // one predicate for both passes (false for NaN, so the counts and the fill agree)
+    const auto inside = [&](std::size_t i, std::uint32_t jj, double& r2) {
+      r2 = separation(x[i], x[jj]).squaredNorm();
+      return r2 < support2;
+    };
+    out.period = period_;
+    out.count.resize(n);
+    out.start.resize(n + 1);
 #pragma omp parallel for schedule(dynamic, 64)
     for (std::size_t i = 0; i < n; ++i) {
-      std::uint32_t k = start_[i];
+      std::uint32_t count = 0;
+      double r2;
+      for (std::uint32_t c = start_[i]; c < start_[i + 1]; ++c) count += inside(i, cand_[c], r2) ? 1 : 0;
+      out.count[i] = count;
+    }
+    out.start[0] = 0;
+    for (std::size_t i = 0; i < n; ++i) out.start[i + 1] = out.start[i] + out.count[i];
+    out.W_per_dW = kern.W_per_dW();
+    const bool store_W = out.W_per_dW == 0.0;
+    out.j.resize(out.start[n]);
+    out.W.resize(store_W ? out.start[n] : 0);
+    out.dW.resize(out.start[n]);
+#pragma omp parallel for schedule(dynamic, 64)
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t k = out.start[i];
+      double r2;
       for (std::uint32_t c = start_[i]; c < start_[i + 1]; ++c) {
         const std::uint32_t jj = cand_[c];
-        const double r2 = separation(x[i], x[jj]).squaredNorm();
-        if (r2 >= support2) continue;
+        if (!inside(i, jj, r2)) continue;
         const KernelValues w = kern.values(r2);
-        out.j[k] = jj; out.W[k] = static_cast<float>(w.W); out.dW[k] = static_cast<float>(w.dW);
+        out.j[k] = jj; out.dW[k] = static_cast<float>(w.dW);
+        if (store_W) out.W[k] = static_cast<float>(w.W);
         ++k;
       }
-      out.count[i] = k - start_[i];
     }
   }
 

@@ -49,7 +49,7 @@ ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pl, co
   for (std::size_t i = 0; i < n; ++i)
     for (auto p = pl.start[i]; p < pl.start[i] + pl.count[i]; ++p) {
       const Vec<D> xij = pl.xij(P.x, i, p);
-      const Pair<D> q{i, pl.j[p], xij.norm(), static_cast<double>(pl.W[p]), xij, pl.gradW(xij, p), pl.gradW(xij, p)};
+      const Pair<D> q{i, pl.j[p], xij.norm(), pl.kernel(p), xij, pl.gradW(xij, p), pl.gradW(xij, p)};
       geometry[p] = HeatConduction<D, Interface>::geometry(P, h, q);
     }
   Eigen::VectorXd T(n), b(n), C(n);
