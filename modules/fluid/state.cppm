@@ -76,9 +76,11 @@ template <int D> struct Rates {
 };
 
 // Runs f(i) for every particle, in parallel; f writes only to index i (gather), so results do not
-// depend on the thread count.
+// depend on the thread count. Chunks of 64 dealt round-robin share the walls (first in set-up and cell
+// order) and the liquid evenly; schedule(dynamic) balanced as well but libomp 19 formats a string
+// (vsnprintf) for every chunk it hands out: 1.6 % of a Hu run.
 template <class F> void for_each_particle(std::size_t n, F&& f) {
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(static, 64)
   for (std::size_t i = 0; i < n; ++i) f(i);
 }
 

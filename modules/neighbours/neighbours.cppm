@@ -89,7 +89,7 @@ public:
     out.period = period_;
     out.count.resize(n);
     out.start.resize(n + 1);
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(static, 64)
     for (std::size_t i = 0; i < n; ++i) {
       std::uint32_t count = 0;
       double r2;
@@ -103,7 +103,7 @@ public:
     out.j.resize(out.start[n]);
     out.W.resize(store_W ? out.start[n] : 0);
     out.dW.resize(out.start[n]);
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(static, 64)
     for (std::size_t i = 0; i < n; ++i) {
       std::uint32_t k = out.start[i];
       double r2;
@@ -252,7 +252,7 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
     }
   };
   start_.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(static, 64)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t count = 0;
     visit(i, [&](std::uint32_t) { ++count; });
@@ -260,7 +260,7 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
   }
   for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
   cand_.resize(start_[n]);
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(static, 64)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t k = start_[i];
     visit(i, [&](std::uint32_t jj) { cand_[k++] = jj; });

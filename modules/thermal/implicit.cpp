@@ -58,7 +58,7 @@ ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pl, co
   ImplicitSolve report;
   for (report.iterations = 1; report.iterations <= o.max_iterations; ++report.iterations) {
     update_thermodynamic_state(P, materials, lambda, lambda_ice);
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(static, 64)
     for (std::size_t i = 0; i < n; ++i) {
       const int row = outer[i];
       T[i] = P.T[i];
