@@ -212,13 +212,13 @@ template <int D> void Solver<D>::solid_sweep() {
     colour[i] = P_.kind[i] == Kind::ice || S_.options.wetting == WettingModel::contact_angle_normal ? 1.0 : wet.colour(cover);
   });
   const auto& k = S_.constants;
-  for (std::size_t i = 0; i < P_.size(); ++i)
-    if (is_solid(P_.kind[i])) {
-      P_.p[i] = p[i];
-      P_.rho[i] = k.rho0 + p[i] / (k.c0 * k.c0);
-      inv_rho_[i] = 1.0 / P_.rho[i];
-      aux_.c[i] = colour[i];
-    }
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    if (!is_solid(P_.kind[i])) return;
+    P_.p[i] = p[i];
+    P_.rho[i] = k.rho0 + p[i] / (k.c0 * k.c0);
+    inv_rho_[i] = 1.0 / P_.rho[i];
+    aux_.c[i] = colour[i];
+  });
 }
 
 // Sweep 2: kernel correction matrices (eq. 11) of liquid particles and the smoothed colour (eq. 19).
@@ -319,7 +319,8 @@ template <int D> TimeStepBounds Solver<D>::stable_bounds(bool flow) const {
   const auto& k = S_.constants;
   const auto& C = S_.options.dt_coefficients;
   const double h = k.h;
-  double vmax = 0.0, fmax = 0.0, diffusivity = 0.0;
+  double vmax = 0.0, fmax = 0.0, diffusivity = 0.0;  // maxima: the same for any thread count
+#pragma omp parallel for schedule(static, 64) reduction(max : vmax, fmax, diffusivity)
   for (std::size_t i = 0; i < P_.size(); ++i) {
     if (flow && P_.kind[i] == Kind::fluid) {
       vmax = std::max(vmax, P_.v[i].norm());
