@@ -43,8 +43,9 @@ struct ModelOptions {
   // liquid moves, set-up order scatters neighbours in memory. Particles::id follows each particle.
   long reorder_every = 200;
   // Candidate lists reach the kernel support plus this skin (in h) and are rebuilt once a particle
-  // has moved half of it. 0.25: at R/dx = 40 a splashing impact rebuilt them 2 steps in 3 at 0.1
-  // (a 4 U jet crosses 0.05 h in one step); 0.3 cut the builds 3-fold and the flow step by 6 %.
+  // has moved half of it. At 0.1 a splashing impact at R/dx = 40 rebuilt them 2 steps in 3 (a 4 U jet
+  // crosses 0.05 h in one step); 0.2 / 0.25 / 0.3 cut the builds in the first 3000 steps from 1978 to
+  // 1025 / 804 / 695 and the flow step by about 6 %.
   double neighbour_skin = 0.25;
 };
 
