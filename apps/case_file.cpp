@@ -53,6 +53,12 @@ std::string text(const std::string& path, const toml::table& t, const std::strin
   return v;
 }
 
+bool boolean(const std::string& path, const toml::table& t, const std::string& section, const std::string& key) {
+  const toml::node& n = *t.get(key);
+  if (!n.is_boolean()) throw InputError(where(path, n) + ": " + section + "." + key + " must be true or false");
+  return *n.value<bool>();
+}
+
 void known_keys(const std::string& path, const toml::table& t, const std::string& section, const std::set<std::string>& keys) {
   for (const auto& [k, v] : t)
     if (!keys.count(std::string(k.str())))
@@ -108,7 +114,7 @@ void apply_case_text(std::string_view content, const std::string& path, DropletI
     s << path << ':' << e.source().begin.line << ':' << e.source().begin.column << ": " << e.description();
     throw InputError(s.str());
   }
-  known_keys(path, root, "", {"droplet", "wall", "surface", "numerics"});
+  known_keys(path, root, "", {"droplet", "wall", "surface", "ice", "numerics"});
   for (const auto& [k, v] : root)
     if (!v.is_table()) throw InputError(where(path, v) + ": " + std::string(k.str()) + " must be a table ([" + std::string(k.str()) + "])");
   if (auto* t = root["droplet"].as_table()) {
@@ -140,6 +146,12 @@ void apply_case_text(std::string_view content, const std::string& path, DropletI
     if (t->contains("sigma")) d.sigma = number(path, *t, "surface", "sigma", 0.0, 1.0, true);
     if (t->contains("weber")) d.sigma = water().rho * d.speed * d.speed * 2.0 * d.radius / number(path, *t, "surface", "weber", 0.0, 1e5, true);
     if (t->contains("contact_angle")) d.contact_angle_deg = number(path, *t, "surface", "contact_angle", 0.0, 180.0, true, true);
+  }
+  if (auto* t = root["ice"].as_table()) {  // eq. 31-33
+    known_keys(path, *t, "ice", {"correction", "alpha0", "influence"});
+    if (t->contains("correction")) d.ice.enabled = boolean(path, *t, "ice", "correction");
+    if (t->contains("alpha0")) d.ice.alpha0 = number(path, *t, "ice", "alpha0", 0.0, 10.0, true);
+    if (t->contains("influence")) d.ice.X = number(path, *t, "ice", "influence", 0.0, 1.0);
   }
   if (auto* t = root["numerics"].as_table()) {
     known_keys(path, *t, "numerics", {"resolution", "sound_speed", "gap"});

@@ -27,6 +27,7 @@ struct RunArgs {
   double every = 2e-4;             // s between field snapshots during the flow stage
   std::string out = "out";
   bool quiet = false;
+  bool physical_ice = false;        // ice keeps its own conductivity: the paper's eq. 31-33 correction off
   long checkpoint_steps = 0;        // > 0: a checkpoint every this many steps
   double checkpoint_seconds = 60.0; // > 0: a checkpoint every this many seconds of wall time
   std::string resume;               // non-empty: continue the run whose checkpoint is in this directory

@@ -26,6 +26,7 @@ void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
   c->add_option("--every", r.every, "field snapshot interval in the flow stage, s")->check(CLI::Range(1e-7, 1.0));
   c->add_option("--out", r.out, "output directory");
   c->add_flag("--quiet", r.quiet, "no progress lines");
+  c->add_flag("--physical-ice", r.physical_ice, "ice keeps its own conductivity (the paper's eq. 31-33 correction off)");
 }
 
 // The command line of a run, as saved in its checkpoint, parsed again to rebuild its case.

@@ -46,6 +46,7 @@ DropletImpact impact_from(const RunArgs& a) {
   if (a.preset == "hu" || a.preset == "weber") d.wall_temperature = a.wall_temperature;
   if (a.weber > 0.0) d.sigma = water().rho * d.speed * d.speed * 2.0 * d.radius / a.weber;
   if (!a.case_file.empty()) apply_case_file(a.case_file, d);
+  if (a.physical_ice) d.ice.enabled = false;
   return d;
 }
 

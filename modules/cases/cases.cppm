@@ -30,6 +30,10 @@ struct DropletImpact {
   int wall_layers = 0;              // 0: enough for a full kernel support
   double gap = 1.0;                 // initial gap between droplet and wall, in dx (0: touching)
   bool heat = true;
+  // eq. 31-33; the paper's studies turn it on (hu_case): its eq. 33, alpha ~ v^-0.99, is where the
+  // paper's icing time gets its fall with impact speed. Off here, so a bare DropletImpact has ice of
+  // the physical conductivity.
+  IceConductivityCorrection ice{};
 };
 
 // A droplet of radius R_d one spacing above a wall slab whose top face is z = 0, moving down at `speed`.
@@ -41,6 +45,8 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   require(d.wall_temperature > -273.15, "wall temperature", d.wall_temperature, "> -273.15 C");
   require(d.wall_width >= 2.0, "wall width", d.wall_width, ">= 2 droplet radii");
   require(d.gap >= 0.0 && d.gap <= 100.0, "gap", d.gap, "[0, 100] dx");
+  require(d.ice.alpha0 > 0.0 && d.ice.alpha0 <= 10.0, "ice correction alpha_0", d.ice.alpha0, "(0, 10]");
+  require(d.ice.X >= 0.0 && d.ice.X <= 1.0, "ice correction influence factor X", d.ice.X, "[0, 1]");
   Case<D> c;
   c.name = "droplet";
   c.dx = d.radius / d.cells;
@@ -62,7 +68,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   // keeps it near 0.2. Measured, 2 m/s: at 10 U liquid particles crossed the wall's top layer at
   // R/dx = 16 and 20 (3 dx deep); at 20 U none at R/dx = 20 and 30.
   if (d.sound_speed <= 0.0) c.sound_speed = 2.0 * default_sound_speed(c);
-  c.model.ice.enabled = false;
+  c.model.ice = d.ice;
   return c;
 }
 
@@ -84,6 +90,7 @@ inline DropletImpact hu_case(double speed, int cells = 20) {
   DropletImpact d;
   d.radius = 1.3e-3; d.speed = speed; d.cells = cells;
   d.wall_material = aluminium(); d.wall_temperature = -25.0;
+  d.ice.enabled = true;
   return d;
 }
 
@@ -94,6 +101,7 @@ inline DropletImpact chen_case() {
   d.radius = 1e-3; d.speed = 2.1; d.contact_angle_deg = 60.0; d.cells = 16;
   d.wall_material = aluminium(); d.wall_temperature = -20.0;
   d.wall_width = 20.0; d.wall_layers = 5;
+  d.ice.enabled = true;
   return d;
 }
 

@@ -68,10 +68,22 @@ TEST_CASE("Hu et al.: spreading rises with impact speed", "[acceptance][paper][!
   CHECK(fast.beta_max > slow.beta_max);
 }
 
-// Known to fail at R/dx = 8 with the default (contact-angle) wetting model: 2.20 s at 1 m/s against
-// 2.73 s at 2 m/s (with the paper's wetting rule and 10 U it held: 3.28 s against 2.73 s).
-TEST_CASE("Hu et al.: icing time falls with impact speed", "[acceptance][paper][!mayfail]") {
+// The paper's model: its eq. 33 makes the ice conductivity grow as v^0.99, and that is where the paper's
+// trend comes from (R/dx = 20: 1.00 s at 1 m/s against 0.64 s at 2 m/s).
+TEST_CASE("Hu et al.: icing time falls with impact speed", "[acceptance][paper]") {
   const Outcome &slow = hu_slow(), &fast = hu_fast();
+  INFO("icing time " << slow.icing_time << " s at 1 m/s, " << fast.icing_time << " s at 2 m/s");
+  REQUIRE(std::isfinite(slow.icing_time));
+  REQUIRE(std::isfinite(fast.icing_time));
+  CHECK(fast.icing_time < slow.icing_time);
+}
+
+// Known to fail with ice of its own conductivity (eq. 31-33 off): the shape held at 4 R/U is nearly
+// self-similar in units of R, and the centre column that freezes last is a little thicker at 2 m/s
+// (R/dx = 8: 2.20 s at 1 m/s against 2.73 s at 2 m/s; R/dx = 20: 1.57 against 1.77 s).
+TEST_CASE("Hu et al. with physical ice: icing time falls with impact speed", "[acceptance][paper][!mayfail]") {
+  auto physical = [](double v) { DropletImpact d = hu_case(v, 8); d.ice.enabled = false; return run(d); };
+  const Outcome slow = physical(1.0), fast = physical(2.0);
   INFO("icing time " << slow.icing_time << " s at 1 m/s, " << fast.icing_time << " s at 2 m/s");
   REQUIRE(std::isfinite(slow.icing_time));
   REQUIRE(std::isfinite(fast.icing_time));

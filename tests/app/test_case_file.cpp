@@ -45,6 +45,10 @@ layers = 6
 [surface]
 sigma = 0.05
 contact_angle = 75
+[ice]
+correction = false
+alpha0 = 1.2
+influence = 0.8
 [numerics]
 resolution = 12
 sound_speed = 30
@@ -61,6 +65,9 @@ gap = 0.5
   CHECK(d.wall_layers == 6);
   CHECK(d.sigma == 0.05);
   CHECK(d.contact_angle_deg == 75.0);
+  CHECK_FALSE(d.ice.enabled);
+  CHECK(d.ice.alpha0 == 1.2);
+  CHECK(d.ice.X == 0.8);
   CHECK(d.cells == 12);
   CHECK(d.sound_speed == 30.0);
   CHECK(d.gap == 0.5);
@@ -81,6 +88,8 @@ TEST_CASE("case-file mistakes name the file, line, key, value and range", "[case
   CHECK_THAT(error_of("[wall]\ntemperature = 5\n"), ContainsSubstring("wall.temperature"));
   CHECK_THAT(error_of("[numerics]\nresolution = 10.5\n"), ContainsSubstring("whole number"));
   CHECK_THAT(error_of("[surface]\nsigma = 0.07\nweber = 100\n"), ContainsSubstring("not both"));
+  CHECK_THAT(error_of("[ice]\ncorrection = 1\n"), ContainsSubstring("ice.correction must be true or false"));
+  CHECK_THAT(error_of("[ice]\ninfluence = 1.5\n"), ContainsSubstring("ice.influence"));
   CHECK_THAT(error_of("[droplet\n"), ContainsSubstring("case.toml:1"));
   CHECK_THAT(error_of("droplet = 3\n"), ContainsSubstring("must be a table"));
 }

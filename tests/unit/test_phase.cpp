@@ -33,6 +33,14 @@ TEST_CASE("the ice conductivity correction follows eq. 32-33 and is off by defau
   CHECK_THAT(k.lambda_ice(237.0, 2.22, 1.0), WithinRel(expected / std::pow(0.5, -0.99), 1e-12));
 }
 
+TEST_CASE("the paper's studies run with the ice conductivity correction, a bare droplet without", "[thermal][phase][cases]") {
+  CHECK(droplet_on_wall<2>(hu_case(1.0, 8)).model.ice.enabled);
+  CHECK(copper_case(-15.0).ice.enabled);
+  CHECK(weber_case(100.0).ice.enabled);
+  CHECK(chen_case().ice.enabled);
+  CHECK_FALSE(droplet_on_wall<2>(DropletImpact{}).model.ice.enabled);
+}
+
 TEST_CASE("the wetting threshold follows eq. 24", "[fluid][wetting]") {
   CHECK_THAT(wetting_threshold(60.0), WithinAbs(0.2021, 1e-12));
   CHECK(WallWetting<2>{wetting_threshold(90.0)}.colour(0.3) == 1.0);
