@@ -54,7 +54,7 @@ ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pl, co
     }
   Eigen::VectorXd T(n), b(n), C(n);
   Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cg;
-  cg.setTolerance(1e-13);
+  cg.setTolerance(1e-10);
   ImplicitSolve report;
   for (report.iterations = 1; report.iterations <= o.max_iterations; ++report.iterations) {
     update_thermodynamic_state(P, materials, lambda, lambda_ice);

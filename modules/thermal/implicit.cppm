@@ -13,9 +13,9 @@ export namespace rime {
 // Step control of the implicit heat stage: the step is chosen for accuracy, not stability.
 struct ImplicitHeatOptions {
   double max_dphi = 0.2;      // largest change of a particle's liquid fraction in one step
-  double max_dT = 2.0;        // K, largest change of a particle's temperature in one step
+  double max_dT = 4.0;        // K, largest change of a particle's temperature in one step
   double max_dt = 1e-2;       // s
-  double tolerance = 1e-9;    // K: Newton stops when no iterate moves a temperature (e / local slope) by more
+  double tolerance = 1e-6;    // K: Newton stops when no iterate moves a temperature (e / local slope) by more
   int max_iterations = 60;
 };
 
