@@ -24,7 +24,8 @@ template <int D> struct Box { Vec<D> lo, hi; };                  // axis-aligned
 template <int D> double measure(const Ball<D>& b) {
   const double R = b.radius, d = std::clamp(b.centre[D - 1] - b.floor, -R, R);  // centre height above the cut
   const double k = R - d;                                                      // height of the part below
-  if constexpr (D == 2) return pi * R * R - (R * R * std::acos(d / R) - d * std::sqrt(R * R - d * d));
+  // (R - d)(R + d), not R^2 - d^2: with FMA contraction the latter is R^2 - round(d^2), negative at d = R
+  if constexpr (D == 2) return pi * R * R - (R * R * std::acos(d / R) - d * std::sqrt((R - d) * (R + d)));
   else return 4.0 / 3.0 * pi * R * R * R - pi * k * k * (3.0 * R - k) / 3.0;
 }
 template <int D> double measure(const Box<D>& b) { return (b.hi - b.lo).prod(); }
