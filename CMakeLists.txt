@@ -21,6 +21,24 @@ add_library(rime_abi INTERFACE)
 target_link_libraries(rime_abi INTERFACE OpenMP::OpenMP_CXX)
 target_compile_features(rime_abi INTERFACE cxx_std_20)
 
+# -march rides on rime_abi too. auto: x86-64-v3 (AVX2, FMA) where the compiler takes it and this machine
+# runs it; the sweeps ran 14-19 % faster than at the x86-64 baseline (bench and Hu R/dx = 40, 2 cores).
+set(RIME_ARCH "auto" CACHE STRING "-march of every target: auto, none, or a value such as native or x86-64-v2")
+if(RIME_ARCH STREQUAL "auto")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS -march=x86-64-v3)
+  check_cxx_source_runs([[int main() {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2") ? 0 : 1;
+  }]] RIME_HOST_RUNS_X86_64_V3)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(RIME_HOST_RUNS_X86_64_V3)
+    target_compile_options(rime_abi INTERFACE -march=x86-64-v3)
+  endif()
+elseif(NOT RIME_ARCH STREQUAL "none")
+  target_compile_options(rime_abi INTERFACE -march=${RIME_ARCH})
+endif()
+
 add_library(rime_warnings INTERFACE)
 target_compile_options(rime_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
