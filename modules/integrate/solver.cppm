@@ -115,6 +115,7 @@ private:
   ImplicitSolve solve_{};
   StepTimes times_{};
   bool pairs_fresh_ = false;  // pair cache valid for the current positions (heat stage)
+  ImplicitPattern heat_pattern_;  // the implicit heat stage's matrix pattern, for the current pair cache
   double heat_rate_to_held_ = 0.0, heat_to_held_ = 0.0;
   double t_ = 0.0, dt_ = 0.0;
   double dt_heat_ = 0.0;      // the implicit heat stage's next step, s
@@ -175,6 +176,7 @@ template <int D> void Solver<D>::evaluate(bool flow) {
     search_.update(P_.x);
     std::visit([&](const auto& kern) { search_.refresh(P_.x, kern, pairs_); }, kernel_);
     pairs_fresh_ = !flow;
+    heat_pattern_.clear();
   }
   if (flow) {
     { const Stopwatch watch(times_.wall_sweep); solid_sweep(); }

@@ -20,38 +20,42 @@ double slope(const EnthalpyCurve& c, double e) {
   if (e < c.e_liquidus()) return c.c_mushy();
   return c.c_l;
 }
+
+template <int D, class Interface> void build_pattern(const Particles<D>& P, const PairList<D>& pl, double h, ImplicitPattern& m) {
+  const std::size_t n = P.size();
+  m.outer.resize(n + 1);
+  m.outer[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) m.outer[i + 1] = m.outer[i] + 1 + static_cast<int>(pl.count[i]);
+  m.inner.resize(static_cast<std::size_t>(m.outer[n]));
+  m.geometry.resize(pl.j.size());
+#pragma omp parallel for schedule(static, 64)
+  for (std::size_t i = 0; i < n; ++i) {
+    int k = m.outer[i];
+    m.inner[k++] = static_cast<int>(i);
+    for (auto p = pl.start[i]; p < pl.start[i] + pl.count[i]; ++p) {
+      m.inner[k++] = static_cast<int>(pl.j[p]);
+      const Vec<D> xij = pl.xij(P.x, i, p);
+      const Pair<D> q{i, pl.j[p], xij.norm(), pl.kernel(p), xij, pl.gradW(xij, p), pl.gradW(xij, p)};
+      m.geometry[p] = HeatConduction<D, Interface>::geometry(P, h, q);
+    }
+  }
+}
 }  // namespace
 
 template <int D, class Interface>
 ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pl, const std::vector<Material>& materials,
                                       double lambda_ice, double h, double dt, std::span<const double> e_old,
-                                      std::vector<double>& lambda, const ImplicitHeatOptions& o) {
+                                      std::vector<double>& lambda, const ImplicitHeatOptions& o, ImplicitPattern& pattern) {
   using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
   const std::size_t n = P.size();
-  // the matrix pattern: row i holds its diagonal, then its pairs in the pair list's order
+  if (pattern.outer.size() != n + 1 || pattern.geometry.size() != pl.j.size()) build_pattern<D, Interface>(P, pl, h, pattern);
   SpMat A(static_cast<int>(n), static_cast<int>(n));
-  std::size_t nnz = n;
-  for (std::size_t i = 0; i < n; ++i) nnz += pl.count[i];
-  A.resizeNonZeros(static_cast<Eigen::Index>(nnz));
-  int* outer = A.outerIndexPtr();
-  int* inner = A.innerIndexPtr();
+  A.resizeNonZeros(static_cast<Eigen::Index>(pattern.inner.size()));
+  std::copy(pattern.outer.begin(), pattern.outer.end(), A.outerIndexPtr());
+  std::copy(pattern.inner.begin(), pattern.inner.end(), A.innerIndexPtr());
+  const int* outer = A.outerIndexPtr();
   double* value = A.valuePtr();
-  outer[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) outer[i + 1] = outer[i] + 1 + static_cast<int>(pl.count[i]);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    int k = outer[i];
-    inner[k++] = static_cast<int>(i);
-    for (auto p = pl.start[i]; p < pl.start[i] + pl.count[i]; ++p) inner[k++] = static_cast<int>(pl.j[p]);
-  }
-  std::vector<double> geometry(pl.j.size());  // the pairs' geometric factors, by pair-list slot
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    for (auto p = pl.start[i]; p < pl.start[i] + pl.count[i]; ++p) {
-      const Vec<D> xij = pl.xij(P.x, i, p);
-      const Pair<D> q{i, pl.j[p], xij.norm(), pl.kernel(p), xij, pl.gradW(xij, p), pl.gradW(xij, p)};
-      geometry[p] = HeatConduction<D, Interface>::geometry(P, h, q);
-    }
+  const std::vector<double>& geometry = pattern.geometry;
   Eigen::VectorXd T(n), b(n), C(n);
   Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cg;
   cg.setTolerance(1e-10);
@@ -101,7 +105,7 @@ ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pl, co
 #define RIME_INSTANTIATE(D, I)                                                                                     \
   template ImplicitSolve backward_euler_enthalpy<D, I>(Particles<D>&, const PairList<D>&, const std::vector<Material>&, \
                                                        double, double, double, std::span<const double>,            \
-                                                       std::vector<double>&, const ImplicitHeatOptions&);
+                                                       std::vector<double>&, const ImplicitHeatOptions&, ImplicitPattern&);
 RIME_INSTANTIATE(2, HarmonicInterface)
 RIME_INSTANTIATE(2, ArithmeticInterface)
 RIME_INSTANTIATE(3, HarmonicInterface)

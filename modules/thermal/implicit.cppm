@@ -25,6 +25,15 @@ struct ImplicitSolve {
   bool converged = false;
 };
 
+// What the solve keeps between heat steps: the matrix pattern (row i holds its diagonal, then its pairs
+// in the pair list's order) and the pairs' geometric factors. Both follow from the positions alone,
+// which the heat stage holds, so the owner clears it only when the pair list is refreshed.
+struct ImplicitPattern {
+  std::vector<int> outer, inner;
+  std::vector<double> geometry;  // HeatConduction::geometry, by pair-list slot
+  void clear() { outer.clear(); inner.clear(); geometry.clear(); }
+};
+
 // Backward Euler for eq. 6/14's conduction, particles at rest:
 //   m_i (e_i - e_i^n) = dt sum_j G_ij (T_j(e) - T_i(e)),  G_ij from HeatConduction::coupling,
 // solved for e with the enthalpy-linearised Newton iteration of Voller & Swaminathan (1991):
@@ -36,6 +45,6 @@ struct ImplicitSolve {
 template <int D, class Interface>
 ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pairs, const std::vector<Material>& materials,
                                       double lambda_ice, double h, double dt, std::span<const double> e_old,
-                                      std::vector<double>& lambda, const ImplicitHeatOptions& options);
+                                      std::vector<double>& lambda, const ImplicitHeatOptions& options, ImplicitPattern& pattern);
 
 }  // namespace rime
