@@ -308,7 +308,7 @@ template <int D> template <class Interface, bool surface, bool viscous> void Sol
     rates_.drho[i] = s.drho;
     rates_.dv[i] = s.dv;
     rates_.dx[i] = liquid ? Vec<D>(P_.v[i] + s.dx) : Vec<D>::Zero();
-    rates_.de[i] = conducts ? s.de : 0.0;
+    rates_.de[i] = conducts ? s.de + s.heat / P_.m_th[i] : 0.0;
   });
   double held = 0.0;
   for (std::size_t i = 0; i < P_.size(); ++i)

@@ -43,9 +43,12 @@ template <int D, class Interface> struct HeatConduction {
   static double coupling(const Particles<D>& P, const std::vector<double>& lambda, double h, const Pair<D>& q) {
     return geometry(P, h, q) * conductance(P, lambda, q);
   }
+  // The sweep's form: G_ij (T_j - T_i) into s.heat, which the sweep divides by m_i once; V from 1/rho
+  // and the softened 1/r^2 the viscous terms share, so a pair costs one division here (the harmonic mean).
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& P = c.P;
-    s.de += coupling(P, c.aux.lambda, c.k.h, q) * (P.T[q.j] - P.T[q.i]) / P.m_th[q.i];
+    const double G = -c.V(q.i) * c.V(q.j) * q.xij.dot(q.gradW) * softened_inverse_r2(q, c.k.h);
+    s.heat += G * conductance(P, c.aux.lambda, q) * (P.T[q.j] - P.T[q.i]);
   }
 };
 
