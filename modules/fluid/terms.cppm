@@ -18,7 +18,7 @@ template <int D> struct RateSum {
 
 // 1/(|x_ij|^2 + 0.01 h^2) and 1/((rho_i + rho_j)/2), shared by several terms: written once, the
 // compiler computes each once a pair.
-template <int D> double softened_inverse_r2(const Pair<D>& q, double h) { return 1.0 / (q.r * q.r + 0.01 * h * h); }
+template <int D> double softened_inverse_r2(const Pair<D>& q, double h) { return 1.0 / (q.xij.squaredNorm() + 0.01 * h * h); }
 template <int D> double inverse_mean_density(const Context<D>& c, const Pair<D>& q) {
   return 1.0 / (0.5 * (c.P.rho[q.i] + c.P.rho[q.j]));
 }
@@ -43,7 +43,7 @@ template <int D> struct DensityDiffusion {
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     if (c.P.kind[q.j] != Kind::fluid) return;
     const double hydro = c.k.rho0 * c.k.g.dot(q.xij) / (c.k.c0 * c.k.c0);
-    const double psi = 2.0 * ((c.P.rho[q.i] - c.P.rho[q.j]) - hydro) / (q.r * q.r);
+    const double psi = 2.0 * ((c.P.rho[q.i] - c.P.rho[q.j]) - hydro) / q.xij.squaredNorm();
     s.drho += delta * c.k.h * c.k.c0 * c.V(q.j) * psi * q.xij.dot(q.gradWc);
   }
 };
@@ -94,10 +94,12 @@ inline double repulsion_shape(double eta) {
 // 0.01 c^2 chi f(eta) x_ij / |x_ij|^2, chi = 1 - |x_ij|/dd for |x_ij| < dd, eta = |x_ij|/(0.83 h).
 template <int D> struct WallRepulsion {
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
-    if (!is_solid(c.P.kind[q.j]) || q.r >= c.k.dx) return;
-    const double chi = 1.0 - q.r / c.k.dx;
-    const double f = repulsion_shape(q.r / (0.83 * c.k.h));
-    s.dv += q.xij * (0.01 * c.k.c0 * c.k.c0 * chi * f / (q.r * q.r));
+    // from |x_ij|^2: the square root is taken for the few pairs inside dd only
+    const double r2 = q.xij.squaredNorm();
+    if (!is_solid(c.P.kind[q.j]) || r2 >= c.k.dx * c.k.dx) return;
+    const double r = std::sqrt(r2), chi = 1.0 - r / c.k.dx;
+    const double f = repulsion_shape(r / (0.83 * c.k.h));
+    s.dv += q.xij * (0.01 * c.k.c0 * c.k.c0 * chi * f / r2);
   }
 };
 

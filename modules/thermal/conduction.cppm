@@ -61,7 +61,7 @@ template <int D> struct WorkTerms {
     if (P.kind[q.j] != Kind::fluid) return;
     const Vec<D> vij = P.v[q.i] - P.v[q.j];
     const double pr = P.p[q.i] / (P.rho[q.i] * P.rho[q.i]) + P.p[q.j] / (P.rho[q.j] * P.rho[q.j]);
-    const double F = q.xij.dot(q.gradW) / (q.r * q.r + 0.01 * c.k.h * c.k.h);
+    const double F = q.xij.dot(q.gradW) * softened_inverse_r2(q, c.k.h);
     s.de += 0.5 * P.m[q.j] * (pr * vij.dot(q.gradW) - 2.0 * c.k.mu / (P.rho[q.i] * P.rho[q.j]) * F * vij.squaredNorm());
   }
 };
