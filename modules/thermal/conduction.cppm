@@ -30,8 +30,8 @@ struct HarmonicInterface {
 // leaves i enters j and total energy is conserved to round-off.
 template <int D, class Interface> struct HeatConduction {
   // G_ij = -V_i V_j K_ij x_ij . grad_i W_ij / (|x_ij|^2 + 0.01 h^2) >= 0, symmetric in i and j:
-  // m_i de_i/dt = sum_j G_ij (T_j - T_i). The implicit heat stage assembles its matrix from it, with the
-  // geometric part (fixed while the particles rest) apart from the conductance (which follows phi).
+  // m_i de_i/dt = sum_j G_ij (T_j - T_i). The implicit heat stage assembles its matrix from the
+  // geometric part (fixed while the particles rest) times the conductance (which follows phi).
   static double geometry(const Particles<D>& P, double h, const Pair<D>& q) {
     return -P.V(q.i) * P.V(q.j) * q.xij.dot(q.gradW) / (q.r * q.r + 0.01 * h * h);
   }
@@ -39,9 +39,6 @@ template <int D, class Interface> struct HeatConduction {
     return P.T_held[q.j]   ? Interface::held(l[q.i], l[q.j])
            : P.T_held[q.i] ? Interface::held(l[q.j], l[q.i])
                            : Interface::conductance(l[q.i], l[q.j]);
-  }
-  static double coupling(const Particles<D>& P, const std::vector<double>& lambda, double h, const Pair<D>& q) {
-    return geometry(P, h, q) * conductance(P, lambda, q);
   }
   // The sweep's form: G_ij (T_j - T_i) into s.heat, which the sweep divides by m_i once; V from 1/rho
   // and the softened 1/r^2 the viscous terms share, so a pair costs one division here (the harmonic mean).
