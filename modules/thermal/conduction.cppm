@@ -32,19 +32,19 @@ template <int D, class Interface> struct HeatConduction {
   // G_ij = -V_i V_j K_ij x_ij . grad_i W_ij / (|x_ij|^2 + 0.01 h^2) >= 0, symmetric in i and j:
   // m_i de_i/dt = sum_j G_ij (T_j - T_i). The implicit heat stage assembles its matrix from the
   // geometric part (fixed while the particles rest) times the conductance (which follows phi).
-  static double geometry(const Particles<D>& P, double h, const Pair<D>& q) {
-    return -P.V(q.i) * P.V(q.j) * q.xij.dot(q.gradW) / (q.r * q.r + 0.01 * h * h);
+  static double geometry(double Vi, double Vj, double h, const Pair<D>& q) {
+    return -Vi * Vj * q.xij.dot(q.gradW) * softened_inverse_r2(q, h);
   }
   static double conductance(const Particles<D>& P, const std::vector<double>& l, const Pair<D>& q) {
     return P.T_held[q.j]   ? Interface::held(l[q.i], l[q.j])
            : P.T_held[q.i] ? Interface::held(l[q.j], l[q.i])
                            : Interface::conductance(l[q.i], l[q.j]);
   }
-  // The sweep's form: G_ij (T_j - T_i) into s.heat, which the sweep divides by m_i once; V from 1/rho
-  // and the softened 1/r^2 the viscous terms share, so a pair costs one division here (the harmonic mean).
+  // G_ij (T_j - T_i) into s.heat, which the sweep divides by m_i once; V from 1/rho and the softened
+  // 1/r^2 the viscous terms share, so a pair costs one division here (the harmonic mean).
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& P = c.P;
-    const double G = -c.V(q.i) * c.V(q.j) * q.xij.dot(q.gradW) * softened_inverse_r2(q, c.k.h);
+    const double G = geometry(c.V(q.i), c.V(q.j), c.k.h, q);
     s.heat += G * conductance(P, c.aux.lambda, q) * (P.T[q.j] - P.T[q.i]);
   }
 };

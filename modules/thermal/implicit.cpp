@@ -36,7 +36,7 @@ template <int D, class Interface> void build_pattern(const Particles<D>& P, cons
       m.inner[k++] = static_cast<int>(pl.j[p]);
       const Vec<D> xij = pl.xij(P.x, i, p);
       const Pair<D> q{i, pl.j[p], xij.norm(), pl.kernel(p), xij, pl.gradW(xij, p), pl.gradW(xij, p)};
-      m.geometry[p] = HeatConduction<D, Interface>::geometry(P, h, q);
+      m.geometry[p] = HeatConduction<D, Interface>::geometry(P.V(i), P.V(q.j), h, q);
     }
   }
 }
