@@ -35,7 +35,7 @@ struct ImplicitPattern {
 };
 
 // Backward Euler for eq. 6/14's conduction, particles at rest:
-//   m_i (e_i - e_i^n) = dt sum_j G_ij (T_j(e) - T_i(e)),  G_ij from HeatConduction::coupling,
+//   m_i (e_i - e_i^n) = dt sum_j G_ij (T_j(e) - T_i(e)),  G_ij = geometry x conductance (HeatConduction),
 // solved for e with the enthalpy-linearised Newton iteration of Voller & Swaminathan (1991):
 // with C_i = de/dT at the iterate, solve the SPD system
 //   (m_i C_i + dt sum_j G_ij) T_i - dt sum_j G_ij T_j = m_i C_i T_i^k - m_i (e_i^k - e_i^n)
