@@ -278,7 +278,7 @@ template <int D> template <class Interface, bool surface, bool viscous> void Sol
     else return std::tuple<>{};
   };
   const auto flow_terms = std::tuple_cat(
-      std::make_tuple(Continuity<D>{}, DensityDiffusion<D>{o.delta}, PressureGradient<D>{}, ArtificialViscosity<D>{o.alpha_pi}),
+      std::make_tuple(Continuity<D>{}, DensityDiffusion<D>{o.delta, S_.constants}, PressureGradient<D>{}, ArtificialViscosity<D>{o.alpha_pi}),
       optional(std::bool_constant<viscous>{}, LaminarViscosity<D>{}), std::make_tuple(WallRepulsion<D>{}),
       optional(std::bool_constant<surface>{}, SurfaceTension<D>{}), std::make_tuple(VelocityCorrection<D>{o.beta_xsph}));
   const HeatConduction<D, Interface> conduction{};

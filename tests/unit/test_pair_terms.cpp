@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/matchers/catch_matchers_floating_point.hpp>
+#include <cmath>
+#include <vector>
+import rime;
+
+using namespace rime;
+using Catch::Matchers::WithinRel;
+
+namespace {
+// Two liquid particles, i = 0 at the origin and j = 1 at x1, with the Gaussian kernel's cached values.
+struct TwoParticles {
+  Particles<2> P;
+  AuxFields<2> aux;
+  FluidConstants<2> k{1.3e-4, 1e-4, 20.0, 1000.0, 1e-3, 0.072, Vec<2>(0.0, -9.81)};
+  std::vector<double> inv_rho;
+  Gaussian<2> W{1.3e-4};
+  TwoParticles(const Vec<2>& x1, double rho0, double rho1) {
+    P.add(Kind::fluid, Vec<2>::Zero(), Vec<2>::Zero(), 1e-5, 1e-5, rho0, 0.0, 0, false);
+    P.add(Kind::fluid, x1, Vec<2>::Zero(), 1e-5, 1e-5, rho1, 0.0, 0, false);
+    aux.resize(2);
+    inv_rho = {1.0 / rho0, 1.0 / rho1};
+  }
+  Context<2> context() const { return {P, aux, k, W.W(0.0), inv_rho}; }
+  Pair<2> pair() const {
+    const Vec<2> xij = P.x[0] - P.x[1];
+    const Vec<2> g = W.gradW(xij, xij.norm());
+    return {0, 1, xij.norm(), W.W(xij.norm()), xij, g, g};
+  }
+};
+}  // namespace
+
+// A splashing lamella packs liquid particles in clusters (the Gaussian's gradient vanishes at r = 0,
+// so nothing parts them); two of them can land on the same point. Chen's case, flow run past 4 R/U,
+// did at t = 8.2 ms: psi's 0/0 made a NaN density that spread through the wall.
+TEST_CASE("delta-SPH diffusion is finite and zero for coincident particles", "[unit][fluid]") {
+  const TwoParticles two(Vec<2>::Zero(), 1001.0, 999.0);
+  RateSum<2> s;
+  DensityDiffusion<2>{0.1, two.k}(two.context(), two.pair(), s);
+  CHECK(std::isfinite(s.drho));
+  CHECK(s.drho == 0.0);
+}
+
+TEST_CASE("delta-SPH diffusion moves density from the denser particle to the lighter", "[unit][fluid]") {
+  // side by side (no hydrostatic part), spacing dx: D_i = delta h c V_j 2 (rho_i - rho_j) x.gradW / (r^2 + (0.1 h)^2)
+  const double dx = 1e-4;
+  const TwoParticles two(Vec<2>(dx, 0.0), 1001.0, 999.0);
+  const auto q = two.pair();
+  RateSum<2> s;
+  DensityDiffusion<2>{0.1, two.k}(two.context(), q, s);
+  const double h = two.k.h, expected = 0.1 * h * two.k.c0 * (1e-5 / 999.0) * 2.0 * 2.0 * q.xij.dot(q.gradW) / (dx * dx + 0.01 * h * h);
+  CHECK(s.drho < 0.0);
+  CHECK_THAT(s.drho, WithinRel(expected, 1e-12));
+}
