@@ -14,7 +14,17 @@ struct Outcome {
   double beta_max = 0.0, icing_time = std::numeric_limits<double>::quiet_NaN();
   double first_frozen_height = -1.0, first_frozen_lateral = -1.0, bottom_layer_width = 0.0;
   bool frozen_fraction_monotone = true, wall_crossed = false, mass_conserved = true;
+  long liquid_at_heat_start = -1, close_pairs_at_heat_start = 0;  // liquid pairs closer than dx/2
 };
+
+// Liquid pairs closer than half the initial spacing (a lattice at rest has none).
+template <int D> long close_liquid_pairs(const Snapshot<D>& s, double dx) {
+  long n = 0;
+  for (std::size_t i = 0; i < s.x.size(); ++i)
+    for (std::size_t j = i + 1; j < s.x.size(); ++j)
+      if (s.kind[i] == Kind::fluid && s.kind[j] == Kind::fluid && (s.x[i] - s.x[j]).norm() < 0.5 * dx) ++n;
+  return n;
+}
 
 Outcome run(const DropletImpact& d) {
   const Case<2> c = droplet_on_wall<2>(d);
@@ -31,6 +41,10 @@ Outcome run(const DropletImpact& d) {
     r.frozen_fraction_monotone = r.frozen_fraction_monotone && s.obs.frozen_fraction >= last_frozen - 1e-12;
     last_frozen = s.obs.frozen_fraction;
     r.icing_time = s.obs.icing_time;
+    if (s.stage == Stage::heat && r.liquid_at_heat_start < 0) {
+      r.liquid_at_heat_start = static_cast<long>(std::count(s.kind.begin(), s.kind.end(), Kind::fluid));
+      r.close_pairs_at_heat_start = close_liquid_pairs(s, c.dx);
+    }
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (s.kind[i] == Kind::fluid && s.x[i][1] < -0.5 * c.dx) r.wall_crossed = true;
       if (r.first_frozen_height < 0.0 && s.kind[i] == Kind::ice) {
@@ -57,6 +71,20 @@ TEST_CASE("Hu et al.: no step breaks the invariants", "[acceptance][paper]") {
   CHECK_FALSE(fast.wall_crossed);
   CHECK(slow.mass_conserved);
   CHECK(fast.mass_conserved);
+}
+
+// Known to fail (found in session 6): the impact packs liquid particles into clusters, many at the
+// midpoints between wall particles, some onto one point (the Chen run, flowed past 4 R/U, put six on
+// one point at 8.2 ms and shot clusters off at 3 m/s). At the heat-stage start, R/dx = 8: 86 pairs
+// closer than dx/2 among 208 liquid particles at 2 m/s, 52 at 1 m/s; R/dx = 20: 250-276 among 1264.
+// Not the kernel's pairing instability (Wendland C2 at h = 2 dx: 394), nor surface tension (off: 306)
+// nor XSPH (off: 274); a regular particle set keeps every pair beyond about 0.7 dx.
+TEST_CASE("Hu et al.: the impact keeps liquid particles apart", "[acceptance][paper][!mayfail]") {
+  for (const Outcome* r : {&hu_slow(), &hu_fast()}) {
+    INFO(r->close_pairs_at_heat_start << " liquid pairs closer than dx/2 among " << r->liquid_at_heat_start << " liquid particles");
+    REQUIRE(r->liquid_at_heat_start > 0);
+    CHECK(r->close_pairs_at_heat_start <= r->liquid_at_heat_start / 100);
+  }
 }
 
 // Known to fail at R/dx = 8 since the impact sound speed is 20 U (4.61 at 1 m/s, 4.55 at 2 m/s; at 10 U it
