@@ -35,12 +35,11 @@ template <int D> struct Continuity {
 };
 
 // eq. 15-17 (delta-SPH, Molteni & Colagrossi): D_i = delta h c sum_j V_j psi_ij . grad^C_i W_ij,
-// psi_ij = 2 (rho_i - rho_j) x_ij / (|x_ij|^2 + (0.1 h)^2), between liquid particles. The paper prints
-// |x_ij|^2 alone; softened as in the artificial viscosity (and DualSPHysics), two particles on the same
-// point give 0, not 0/0 (a clustered lamella produced them, see the unit test). With gravity the
-// hydrostatic density difference rho_0 g.x_ij / c^2 is taken out of (rho_i - rho_j) (Fourtakas et al.
-// 2019), so a column at rest is not diffused towards uniform density; its gradient rho_0 g / c^2 is a
-// constant of the term.
+// psi_ij = 2 (rho_i - rho_j) x_ij / |x_ij|^2, between liquid particles; for two particles on the same
+// point (a clustered lamella produced them, see the unit test) psi_ij . grad W = 0, not 0/0. With
+// gravity the hydrostatic density difference rho_0 g.x_ij / c^2 is taken out of (rho_i - rho_j)
+// (Fourtakas et al. 2019), so a column at rest is not diffused towards uniform density; its gradient
+// rho_0 g / c^2 is a constant of the term.
 template <int D> struct DensityDiffusion {
   double delta = 0.1;
   Vec<D> hydrostatic_gradient = Vec<D>::Zero();
@@ -48,7 +47,8 @@ template <int D> struct DensityDiffusion {
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     if (c.P.kind[q.j] != Kind::fluid) return;
     const double hydro = hydrostatic_gradient.dot(q.xij);
-    const double psi = 2.0 * ((c.P.rho[q.i] - c.P.rho[q.j]) - hydro) * softened_inverse_r2(q, c.k.h);
+    const double r2 = q.xij.squaredNorm();
+    const double psi = r2 > 0.0 ? 2.0 * ((c.P.rho[q.i] - c.P.rho[q.j]) - hydro) / r2 : 0.0;
     s.drho += delta * c.k.h * c.k.c0 * c.V(q.j) * psi * q.xij.dot(q.gradWc);
   }
 };

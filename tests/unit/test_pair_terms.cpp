@@ -43,13 +43,13 @@ TEST_CASE("delta-SPH diffusion is finite and zero for coincident particles", "[u
 }
 
 TEST_CASE("delta-SPH diffusion moves density from the denser particle to the lighter", "[unit][fluid]") {
-  // side by side (no hydrostatic part), spacing dx: D_i = delta h c V_j 2 (rho_i - rho_j) x.gradW / (r^2 + (0.1 h)^2)
+  // side by side (no hydrostatic part), spacing dx: D_i = delta h c V_j 2 (rho_i - rho_j) x.gradW / r^2
   const double dx = 1e-4;
   const TwoParticles two(Vec<2>(dx, 0.0), 1001.0, 999.0);
   const auto q = two.pair();
   RateSum<2> s;
   DensityDiffusion<2>{0.1, two.k}(two.context(), q, s);
-  const double h = two.k.h, expected = 0.1 * h * two.k.c0 * (1e-5 / 999.0) * 2.0 * 2.0 * q.xij.dot(q.gradW) / (dx * dx + 0.01 * h * h);
+  const double h = two.k.h, expected = 0.1 * h * two.k.c0 * (1e-5 / 999.0) * 2.0 * 2.0 * q.xij.dot(q.gradW) / (dx * dx);
   CHECK(s.drho < 0.0);
   CHECK_THAT(s.drho, WithinRel(expected, 1e-12));
 }
