@@ -31,8 +31,8 @@ struct TwoParticles {
 };
 }  // namespace
 
-// A splashing lamella packs liquid particles in clusters (the Gaussian's gradient vanishes at r = 0,
-// so nothing parts them); two of them can land on the same point. Chen's case, flow run past 4 R/U,
+// An impact packs liquid particles in clusters (see the acceptance test "the impact keeps liquid
+// particles apart"); two of them can land on the same point. Chen's case, flow run past 4 R/U,
 // did at t = 8.2 ms: psi's 0/0 made a NaN density that spread through the wall.
 TEST_CASE("delta-SPH diffusion is finite and zero for coincident particles", "[unit][fluid]") {
   const TwoParticles two(Vec<2>::Zero(), 1001.0, 999.0);
