@@ -75,10 +75,10 @@ TEST_CASE("Hu et al.: no step breaks the invariants", "[acceptance][paper]") {
 
 // Known to fail (found in session 6): the impact packs liquid particles into clusters, many at the
 // midpoints between wall particles, some onto one point (the Chen run, flowed past 4 R/U, put six on
-// one point by 8.2 ms). At the heat-stage start, R/dx = 8: 86 pairs
-// closer than dx/2 among 208 liquid particles at 2 m/s, 52 at 1 m/s; R/dx = 20: 250-276 among 1264.
-// Not the kernel's pairing instability (Wendland C2 at h = 2 dx: 394), nor surface tension (off: 306),
-// nor XSPH (off: 274), nor the wall repulsion's lateral part (312); the initial lattice has no such pair.
+// one point by 8.2 ms). At the heat-stage start, R/dx = 8: 84 pairs closer than dx/2 among 208 liquid
+// particles at 2 m/s, 53 at 1 m/s; R/dx = 20: 302 among 1264. Not the kernel's pairing instability
+// (Wendland C2 at h = 2 dx clusters as much), nor surface tension, XSPH or the wall repulsion's lateral
+// part (each switched off in turn); the initial lattice has no such pair.
 TEST_CASE("Hu et al.: the impact keeps liquid particles apart", "[acceptance][paper][!mayfail]") {
   for (const Outcome* r : {&hu_slow(), &hu_fast()}) {
     INFO(r->close_pairs_at_heat_start << " liquid pairs closer than dx/2 among " << r->liquid_at_heat_start << " liquid particles");
