@@ -121,6 +121,48 @@ inline DropletImpact weber_case(double weber, double speed = 2.0, int cells = 20
   return d;
 }
 
+// A dam break: a column a wide and 2a high at the left of a tank `tank` a wide with walls `walls` a
+// high, all in units of a, a rounded to whole spacings.
+struct DamBreak {
+  double a = 0.1;            // column width, m
+  double dx = 0.005;         // m
+  double tank = 5.0, walls = 2.5;
+  // DualSPHysics' 2-D dam-break example, for the benchmark against it: Wendland C2 with h = sqrt(2) dx,
+  // alpha = 0.02, no kernel correction, no laminar viscosity, 2 wall layers, its sound speed
+  // 20 sqrt(g 2a) (coefsound = 20 on speedsystem = sqrt(g hswl)), its Verlet with CFL 0.2.
+  bool peer_matched = false;
+};
+
+inline Case<2> dam_break_case(const DamBreak& d) {
+  require(d.a > 0.0 && d.dx > 0.0 && d.a >= 4.0 * d.dx, "dam-break column width", d.a, ">= 4 dx > 0 m");
+  require(d.tank > 1.0 && d.walls >= 2.0, "dam-break tank width and wall height", d.tank, "> 1 and walls >= 2 column widths");
+  Case<2> c;
+  c.name = "dambreak";
+  c.dx = d.dx;
+  c.sigma = 0.0;
+  c.model.heat = false;
+  if (d.peer_matched) {
+    c.model.kernel = KernelType::wendland_c2;
+    c.model.h_over_dx = std::sqrt(2.0);
+    c.model.alpha_pi = 0.02;
+    c.model.kernel_correction = false;
+    c.model.integrator = Integrator::verlet;
+    c.model.dt_coefficients.cfl = c.model.dt_coefficients.force = 0.2;
+    c.materials[0].mu = 0.0;
+  }
+  const double a = std::round(d.a / d.dx) * d.dx, W = std::round(d.tank * d.a / d.dx) * d.dx,
+               H = std::round(d.walls * d.a / d.dx) * d.dx;
+  if (d.peer_matched) c.sound_speed = 20.0 * std::sqrt(std::abs(c.gravity) * 2.0 * a);
+  const int L = d.peer_matched ? 2 : wall_layers(Gaussian<2>{c.model.h_over_dx * d.dx}.support(), d.dx);
+  const double t = L * d.dx;
+  c.bodies.push_back({Box<2>{Vec<2>(0.0, 0.0), Vec<2>(a, 2.0 * a)}, Kind::fluid});
+  c.bodies.back().hydrostatic = true;
+  c.bodies.push_back({Box<2>{Vec<2>(-t, -t), Vec<2>(W + t, 0.0)}, Kind::wall});
+  c.bodies.push_back({Box<2>{Vec<2>(-t, 0.0), Vec<2>(0.0, H)}, Kind::wall});
+  c.bodies.push_back({Box<2>{Vec<2>(W, 0.0), Vec<2>(W + t, H)}, Kind::wall});
+  return c;
+}
+
 // Maximum spreading factor D_max/D_0 of a 3-D drop from published correlations (We = rho U^2 D/sigma,
 // Re = rho U D/mu), for comparison with data/beta_max_correlations_3d.csv.
 struct SpreadingCorrelations {

@@ -18,6 +18,8 @@ namespace rime {
 template <int D> void Solver<D>::undo_step() {
   if (n_ == 0 || kind0_.size() != P_.size()) return;
   if (last_step_flow_) { P_.x = x0_; P_.v = v0_; P_.rho = rho0_; }
+  v_previous_.clear();  // the leapfrog's older chain is gone: the next Verlet step is a first-order one
+  rho_previous_.clear();
   P_.e = e0_;
   P_.kind = kind0_;
   t_ -= dt_;

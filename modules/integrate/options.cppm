@@ -15,6 +15,11 @@ enum class InterfaceConductance { harmonic, arithmetic };
 // paper: wall colour from eq. 18/24; contact_angle_normal: wall counts as liquid, normals at the wall
 // turned to the contact angle (ContactAngleNormal).
 enum class WettingModel { paper, contact_angle_normal };
+// predictor_corrector: the paper's eq. 35-36, two force evaluations a step. verlet: Monaghan's (1989)
+// leapfrog as DualSPHysics steps it, one evaluation a step, q^{n+1} = q^{n-1} + 2 dt rate^n with a
+// first-order step q^{n+1} = q^n + dt rate^n every verlet_euler_every steps to keep the two chains
+// together; for matching that peer, not the paper's scheme.
+enum class Integrator { predictor_corrector, verlet };
 
 // Coefficients of the stable time step (eq. 37 completed as in the paper notes):
 // dt = min(cfl h/(c + |v|max), force sqrt(h/|f|max), viscous rho h^2/mu,
@@ -38,6 +43,8 @@ struct ModelOptions {
   bool heat = true;                  // energy equation on
   bool work_terms = true;            // pressure work and viscous heating of eq. 6
   TimeStepCoefficients dt_coefficients{};
+  Integrator integrator = Integrator::predictor_corrector;
+  long verlet_euler_every = 40;      // DualSPHysics' VerletSteps; 0: only the first step
   double dt_fixed = 0.0;             // > 0: use this step instead of the stable bound
   // Flow steps between reorderings of the particles by neighbour-search cell (0: never): as the
   // liquid moves, set-up order scatters neighbours in memory. Particles::id follows each particle.

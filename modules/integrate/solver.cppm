@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // rime.integrate:solver: one step is an ordered list of neighbour sweeps, advanced by the
-// predictor-corrector of eq. 35-36 (completed as the midpoint rule: q^{n+1} = 2 qbar^{n+1/2} - q^n).
+// predictor-corrector of eq. 35-36 (completed as the midpoint rule: q^{n+1} = 2 qbar^{n+1/2} - q^n)
+// or, for comparing with DualSPHysics, by its Verlet (:verlet).
 module;
 #include <algorithm>
 #include <chrono>
@@ -41,6 +42,8 @@ template <int D> struct SolverState {
   AuxFields<D> aux;
   Rates<D> rates;
   TimeStepBounds bounds;
+  std::vector<Vec<D>> v_previous;    // Integrator::verlet: v and rho one step back (else empty)
+  std::vector<double> rho_previous;
 };
 
 template <int D> class Solver {
@@ -49,12 +52,12 @@ public:
   // Continues from a saved state; setup.particles must be the particles saved with it.
   Solver(SolverSetup<D> setup, const SolverState<D>& state);
   SolverState<D> state() const {
-    return {t_, dt_, dt_heat_, heat_to_held_, heat_rate_to_held_, n_, next_reorder_, pairs_fresh_, search_.reference(), aux_, rates_, bounds_};
+    return {t_, dt_, dt_heat_, heat_to_held_, heat_rate_to_held_, n_, next_reorder_, pairs_fresh_, search_.reference(), aux_, rates_, bounds_, v_previous_, rho_previous_};
   }
   Solver(const Solver&) = delete;             // holds a reference into its own setup
   Solver& operator=(const Solver&) = delete;
 
-  void step();             // flow and heat, predictor-corrector
+  void step();             // flow and heat, by the options' integrator
   void step_heat_only();   // particles held in place, heat conduction and freezing only
   // The same with backward Euler (backward_euler_enthalpy): the step is chosen for accuracy by
   // the options' bounds on the change of liquid fraction and temperature, and may be rejected and halved.
@@ -96,6 +99,11 @@ private:
   TimeStepBounds stable_bounds(bool flow) const;
   void reorder_by_cell();
   void advance(double dt, bool flow);
+  void step_verlet();
+  void wrap_periodic(Vec<D>& x) const {
+    for (int a = 0; a < D; ++a)
+      if (S_.period[a] > 0.0) x[a] -= S_.period[a] * std::floor((x[a] - S_.origin[a]) / S_.period[a]);
+  }
 
   SolverSetup<D> S_;
   Particles<D>& P_ = S_.particles;
@@ -109,6 +117,8 @@ private:
   TimeStepBounds bounds_;
   std::vector<Vec<D>> x0_, v0_;
   std::vector<double> rho0_, e0_;
+  std::vector<Vec<D>> v_previous_;  // Integrator::verlet's second chain
+  std::vector<double> rho_previous_;
   std::vector<double> inv_rho_;  // 1/rho of the current evaluation (derived: not part of the saved state)
   std::vector<Kind> kind0_;
   bool last_step_flow_ = true;
@@ -155,7 +165,7 @@ Solver<D>::Solver(SolverSetup<D> setup, const SolverState<D>& st)
               S_.origin),
       aux_(st.aux), rates_(st.rates), bounds_(st.bounds), pairs_fresh_(st.pairs_fresh),
       heat_rate_to_held_(st.heat_rate_to_held), heat_to_held_(st.heat_to_held), t_(st.t), dt_(st.dt), dt_heat_(st.dt_heat),
-      n_(st.step), next_reorder_(st.next_reorder) {
+      n_(st.step), next_reorder_(st.next_reorder), v_previous_(st.v_previous), rho_previous_(st.rho_previous) {
   const std::size_t N = P_.size();
   require(st.neighbour_reference.size() == N && aux_.lambda.size() == N && rates_.de.size() == N,
           "saved solver state: particles", N, "equal to the saved state's");
@@ -352,9 +362,7 @@ template <int D> void Solver<D>::advance(double dt, bool flow) {
   for_each_particle(P_.size(), [&](std::size_t i) {
     if (flow && P_.kind[i] == Kind::fluid) {
       P_.x[i] = x0_[i] + rates_.dx[i] * dt;
-      for (int a = 0; a < D; ++a)
-        if (S_.period[a] > 0.0)
-          P_.x[i][a] -= S_.period[a] * std::floor((P_.x[i][a] - S_.origin[a]) / S_.period[a]);
+      wrap_periodic(P_.x[i]);
       P_.v[i] = v0_[i] + rates_.dv[i] * dt;
       P_.rho[i] = rho0_[i] + dt * rates_.drho[i];
     }
@@ -370,11 +378,13 @@ template <int D> void Solver<D>::reorder_by_cell() {
   P_.permute(order);
   aux_.permute(order);
   rates_.permute(order);
+  if (!v_previous_.empty()) { rime::permute(v_previous_, order); rime::permute(rho_previous_, order); }
   search_.build(P_.x);
   next_reorder_ = n_ + S_.options.reorder_every;
 }
 
 template <int D> void Solver<D>::step() {
+  if (S_.options.integrator == Integrator::verlet) return step_verlet();
   if (S_.options.reorder_every > 0 && n_ >= next_reorder_) reorder_by_cell();
   dt_ = S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.min();
   x0_ = P_.x; v0_ = P_.v; rho0_ = P_.rho; e0_ = P_.e; kind0_ = P_.kind;

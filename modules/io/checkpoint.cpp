@@ -37,6 +37,15 @@ template <class T> void get(hid_t g, const std::string& name, std::size_t n, std
     if (n) std::memcpy(static_cast<void*>(v.data()), d.data(), d.size() * sizeof(double));
   }
 }
+// Rows of a dataset: for the arrays whose length is not the particle count.
+std::size_t rows(hid_t g, const char* name) {
+  const hid_t set = checked(H5Dopen2(g, name, H5P_DEFAULT), std::string("open ") + name);
+  const hid_t space = H5Dget_space(set);
+  const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space));
+  H5Sclose(space);
+  H5Dclose(set);
+  return n;
+}
 hid_t group(hid_t file, const char* name) { return checked(H5Gcreate2(file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), std::string("group ") + name); }
 hid_t open(hid_t file, const char* name) { return checked(H5Gopen2(file, name, H5P_DEFAULT), std::string("open group ") + name); }
 
@@ -76,6 +85,8 @@ template <int D> void save_checkpoint(const std::string& path, const Checkpoint<
   attribute(groups[1], "step", static_cast<double>(S.step), "");
   attribute(groups[1], "next_reorder", static_cast<double>(S.next_reorder), "");
   attribute(groups[1], "pairs_fresh", S.pairs_fresh ? 1.0 : 0.0, "");
+  put(groups[1], "v_previous", S.v_previous);
+  put(groups[1], "rho_previous", S.rho_previous);
   auto& St = const_cast<StepperState&>(c.stepper);
   each_scalar(St, [&](const char* name, double& v) { attribute(groups[2], name, v, ""); });
   attribute(groups[2], "stage", St.stage == Stage::heat ? 1.0 : 0.0, "");
@@ -115,14 +126,11 @@ template <int D> Checkpoint<D> load_checkpoint(const std::string& path, Checkpoi
   c.solver.step = static_cast<long>(read_attribute(groups[1], "step"));
   c.solver.next_reorder = static_cast<long>(read_attribute(groups[1], "next_reorder"));
   c.solver.pairs_fresh = read_attribute(groups[1], "pairs_fresh") != 0.0;
+  get(groups[1], "rho_previous", rows(groups[1], "rho_previous"), c.solver.rho_previous);
+  get(groups[1], "v_previous", c.solver.rho_previous.size(), c.solver.v_previous);
   each_scalar(c.stepper, [&](const char* name, double& v) { v = read_attribute(groups[2], name); });
   c.stepper.stage = read_attribute(groups[2], "stage") != 0.0 ? Stage::heat : Stage::flow;
-  const hid_t det = checked(H5Dopen2(groups[2], "detached", H5P_DEFAULT), "open detached");
-  const hid_t space = H5Dget_space(det);
-  const auto detached = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space));
-  H5Sclose(space);
-  H5Dclose(det);
-  get(groups[2], "detached", detached, c.stepper.detached);
+  get(groups[2], "detached", rows(groups[2], "detached"), c.stepper.detached);
   if (extras) {
     extras->command.clear();
     const std::string command = read_string_attribute(groups[3], "command");

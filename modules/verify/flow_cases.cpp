@@ -117,18 +117,7 @@ Verification verify_momentum(const MomentumParams& p) {
 
 Verification verify_dambreak(const DamBreakParams& p) {
   const double a = p.a, dx = a / p.cells;
-  Case<2> c;
-  c.name = "dambreak";
-  c.dx = dx;
-  c.sigma = 0.0;
-  c.model.heat = false;
-  const int L = wall_layers(Gaussian<2>{c.model.h_over_dx * dx}.support(), dx);
-  const double t = L * dx, W = 5.0 * a, Hw = 2.5 * a;
-  c.bodies.push_back({Box<2>{Vec<2>(0.0, 0.0), Vec<2>(a, 2.0 * a)}, Kind::fluid});
-  c.bodies.back().hydrostatic = true;
-  c.bodies.push_back({Box<2>{Vec<2>(-t, -t), Vec<2>(W + t, 0.0)}, Kind::wall});
-  c.bodies.push_back({Box<2>{Vec<2>(-t, 0.0), Vec<2>(0.0, Hw)}, Kind::wall});
-  c.bodies.push_back({Box<2>{Vec<2>(W, 0.0), Vec<2>(W + t, Hw)}, Kind::wall});
+  const Case<2> c = dam_break_case({.a = a, .dx = dx, .tank = 5.0, .walls = 2.5, .peer_matched = p.peer_matched});
   const double tscale = std::sqrt(2.0 * c.gravity / a);
   const auto rows = read_csv(p.data_dir + "/dambreak_front_martin_moyce_1952.csv");
   RunOptions o;
@@ -151,8 +140,11 @@ Verification verify_dambreak(const DamBreakParams& p) {
     const double err = std::abs(z - r[2]) / r[2];
     if (err > worst) { worst = err; worst_T = r[1]; }
   }
-  return {"dambreak", "surge front Z = x/a, worst relative error for T <= " + fmt_num(p.T_end), worst, 0.0, worst, 0.10,
-          "a/dx = " + std::to_string(p.cells) + ", Martin & Moyce 1952 (both column sizes), worst at T = " + fmt_num(worst_T)};
+  return {p.peer_matched ? "dambreak-peer" : "dambreak", "surge front Z = x/a, worst relative error for T <= " + fmt_num(p.T_end), worst, 0.0,
+          worst, 0.10,
+          "a/dx = " + std::to_string(p.cells) + ", Martin & Moyce 1952 (both column sizes), worst at T = " + fmt_num(worst_T) +
+              (p.peer_matched ? "; DualSPHysics' configuration (Wendland C2, Verlet) as in bench/, reported, not judged" : ""),
+          !p.peer_matched};
 }
 
 Verification verify_no_penetration(const PenetrationParams& p) {
@@ -180,6 +172,8 @@ Verification verify_time_order(const ConvergenceParams& p) {
     c.gravity = 0.0;
     c.model.heat = false;
     c.model.dt_fixed = dt;
+    c.model.integrator = p.integrator;
+    c.model.verlet_euler_every = p.verlet_joins;
     c.bodies = {Body<2>{Ball<2>{Vec<2>::Zero(), R}}};
     c.bodies.front().velocity_field = [A](const Vec<2>& x) { return Vec<2>(A * x[0], -A * x[1]); };
     RunOptions o;
@@ -201,9 +195,15 @@ Verification verify_time_order(const ConvergenceParams& p) {
   const double order = std::log2(e[0] / e[1]);
   const double order2 = std::log2(e[1] / e[2]);
   const double measured = std::min(order, order2);
-  return {"time-order", "observed order of the predictor-corrector in dt", measured, 2.0, std::max(0.0, 2.0 - measured), 0.2,
+  const bool verlet = p.integrator == Integrator::verlet;
+  const bool joins = verlet && p.verlet_joins > 0;  // a first-order step every few: first order overall, reported
+  return {joins ? "time-order-verlet-joins" : verlet ? "time-order-verlet" : "time-order",
+          std::string("observed order of the ") + (verlet ? "Verlet leapfrog" : "predictor-corrector") + " in dt", measured, 2.0,
+          std::max(0.0, 2.0 - measured), 0.2,
+          (verlet ? "first-order joins every " + std::to_string(p.verlet_joins) + " steps (0: the first only); " : std::string()) +
           "oscillating drop, R/dx = " + std::to_string(p.cells) + ", dt = " + fmt_num(dt0) + ", /2, /4 against /8; errors " +
-              fmt_num(e[0]) + ", " + fmt_num(e[1]) + ", " + fmt_num(e[2]) + " m"};
+              fmt_num(e[0]) + ", " + fmt_num(e[1]) + ", " + fmt_num(e[2]) + " m" + (joins ? " (reported, not judged)" : ""),
+          !joins};
 }
 
 }  // namespace rime

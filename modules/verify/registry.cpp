@@ -25,9 +25,13 @@ std::vector<Verification> run_verification(const std::string& name, double scale
   if (name == "momentum")
     return {verify_momentum({.cells = cells(15)}), verify_momentum({.cells = cells(15), .surface_tension = true}),
             verify_momentum({.cells = cells(15), .kernel_correction = false, .surface_tension = true})};
-  if (name == "dambreak") return {verify_dambreak({.cells = cells(20), .data_dir = data_dir})};
+  if (name == "dambreak")
+    return {verify_dambreak({.cells = cells(20), .data_dir = data_dir}),
+            verify_dambreak({.cells = cells(20), .data_dir = data_dir, .peer_matched = true})};
   if (name == "no-penetration") return {verify_no_penetration({.cells = cells(10)})};
-  if (name == "time-order") return {verify_time_order({.cells = cells(10)})};
+  if (name == "time-order")
+    return {verify_time_order({.cells = cells(10)}), verify_time_order({.cells = cells(10), .integrator = Integrator::verlet}),
+            verify_time_order({.cells = cells(10), .integrator = Integrator::verlet, .verlet_joins = 40})};
   if (name == "contact-temperature")
     return {verify_contact_temperature({.metal = "aluminium", .cells = cells(5)}), verify_contact_temperature({.metal = "copper", .cells = cells(5)}),
             verify_contact_temperature({.metal = "aluminium", .harmonic = false, .cells = cells(5)})};

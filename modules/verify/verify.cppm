@@ -56,15 +56,21 @@ struct MomentumParams { double radius = 1e-3; int cells = 15; double t_end = 2e-
 Verification verify_momentum(const MomentumParams& = {});
 
 // 6. Dam break (a x 2a column): surge front against Martin & Moyce (1952) up to T = t sqrt(2g/a) = 3.
-struct DamBreakParams { double a = 0.1; int cells = 20; double T_end = 3.0; std::string data_dir = "data"; };
+// peer_matched: the configuration of the DualSPHysics benchmark (DamBreak::peer_matched), reported, not judged:
+// its front runs 16 % ahead of the data at T = 1.2 (a/dx = 20), with either integrator.
+struct DamBreakParams { double a = 0.1; int cells = 20; double T_end = 3.0; std::string data_dir = "data"; bool peer_matched = false; };
 Verification verify_dambreak(const DamBreakParams& = {});
 
 // 7. In a 2 m/s impact no liquid particle gets below the wall's top layer.
 struct PenetrationParams { double radius = 1.3e-3; int cells = 10; double speed = 2.0; double t_end = 1.5e-3; };
 Verification verify_no_penetration(const PenetrationParams& = {});
 
-// 8. Second-order time integration: the oscillating drop at dt, dt/2, dt/4 against dt/8.
-struct ConvergenceParams { double radius = 1e-3; int cells = 10; double t_end = 2e-4; };
+// 8. Second-order time integration: the oscillating drop at dt, dt/2, dt/4 against dt/8, by the
+// paper's predictor-corrector or by the Verlet leapfrog (with its first-order joins every `verlet_joins` steps; 0: none).
+struct ConvergenceParams {
+  double radius = 1e-3; int cells = 10; double t_end = 2e-4;
+  Integrator integrator = Integrator::predictor_corrector; long verlet_joins = 0;
+};
 Verification verify_time_order(const ConvergenceParams& = {});
 
 // Thermal 1. Semi-infinite water against a semi-infinite metal: interface temperature (e1 T1 + e2 T2)/(e1 + e2).

@@ -48,6 +48,6 @@ TEST_CASE("no liquid particle crosses the wall in a 2 m/s impact", "[fluid][veri
   for (const auto& v : run_verification("no-penetration")) check(v);
 }
 
-TEST_CASE("the predictor-corrector is second order in dt", "[fluid][verification]") {
+TEST_CASE("the predictor-corrector and the Verlet leapfrog are second order in dt", "[fluid][verification]") {
   for (const auto& v : run_verification("time-order")) check(v);
 }

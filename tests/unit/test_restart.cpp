@@ -2,6 +2,7 @@
 // Checkpoint and resume: a run resumed from a checkpoint file ends bit for bit where the
 // uninterrupted run ends, from the flow stage and from the implicit heat stage.
 #include <catch2/catch_test_macros.hpp>
+#include <catch2/generators/catch_generators.hpp>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -22,11 +23,13 @@ struct Final {
   bool operator==(const Final&) const = default;
 };
 
-Case<2> small_case() {
+Case<2> small_case(Integrator integrator) {
   DropletImpact d = hu_case(2.0, 6);
   d.wall_model = WallModel::conducting;
   Case<2> c = droplet_on_wall<2>(d);
   c.model.reorder_every = 25;  // reorderings by cell before and after the flow checkpoint (step 60)
+  c.model.integrator = integrator;
+  c.model.verlet_euler_every = 40;  // a first-order join before and after it
   return c;
 }
 RunOptions options() {
@@ -37,11 +40,11 @@ RunOptions options() {
 }
 
 // Runs to the end; saves a checkpoint at step `flow_step` and at the `heat_step`-th step of the heat stage.
-Final run(std::optional<Checkpoint<2>> from, long flow_step = -1, const std::string& flow_path = "", long heat_step = -1,
+Final run(Integrator integrator, std::optional<Checkpoint<2>> from, long flow_step = -1, const std::string& flow_path = "", long heat_step = -1,
           const std::string& heat_path = "") {
   Final f;
   long in_heat = 0;
-  for (const auto& s : simulate(small_case(), options(), std::move(from))) {
+  for (const auto& s : simulate(small_case(integrator), options(), std::move(from))) {
     if (s.stage == Stage::heat) ++in_heat;
     if (s.step == flow_step) save_checkpoint(flow_path, s.checkpoint());
     if (s.stage == Stage::heat && in_heat == heat_step) save_checkpoint(heat_path, s.checkpoint());
@@ -53,15 +56,17 @@ Final run(std::optional<Checkpoint<2>> from, long flow_step = -1, const std::str
 }  // namespace
 
 TEST_CASE("a run resumed from a checkpoint ends bit-identical to the uninterrupted run", "[restart]") {
+  const Integrator integrator = GENERATE(Integrator::predictor_corrector, Integrator::verlet);
+  INFO("integrator " << (integrator == Integrator::verlet ? "verlet" : "predictor-corrector"));
   const auto dir = std::filesystem::temp_directory_path() / "rime_test_restart";
   std::filesystem::create_directories(dir);
   const std::string flow = (dir / "flow.h5").string(), heat = (dir / "heat.h5").string();
-  const Final whole = run(std::nullopt, 60, flow, 8, heat);
+  const Final whole = run(integrator, std::nullopt, 60, flow, 8, heat);
   const Checkpoint<2> at_flow = load_checkpoint<2>(flow), at_heat = load_checkpoint<2>(heat);
   REQUIRE(at_flow.stepper.stage == Stage::flow);
   REQUIRE(at_heat.stepper.stage == Stage::heat);
-  CHECK(run(at_flow) == whole);
-  CHECK(run(at_heat) == whole);
+  CHECK(run(integrator, at_flow) == whole);
+  CHECK(run(integrator, at_heat) == whole);
   std::filesystem::remove_all(dir);
 }
 
@@ -69,7 +74,7 @@ TEST_CASE("a checkpoint of another case or dimension is refused with a message",
   const auto dir = std::filesystem::temp_directory_path() / "rime_test_restart_bad";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "c.h5").string();
-  run(std::nullopt, 5, path);
+  run(Integrator::predictor_corrector, std::nullopt, 5, path);
   Checkpoint<2> c = load_checkpoint<2>(path);
   DropletImpact other = hu_case(2.0, 8);
   RunOptions o = options();
