@@ -62,6 +62,22 @@ template <int D> struct PressureGradient {
   }
 };
 
+// Against the tensile instability (not in the paper): Monaghan's (2000) artificial stress, where the
+// pressure is negative, -sum_j m_j (R_i + R_j) f_ij^4 grad_i W_ij with R = epsilon |p| / rho^2 for p < 0
+// (0 otherwise) and f_ij = W_ij / W(dx); liquid pairs only. It repels only particles closer than dx.
+template <int D> struct ArtificialStress {
+  double epsilon;
+  double inverse_W_dx;  // 1 / W(dx)
+  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+    const auto& P = c.P;
+    if (P.kind[q.j] != Kind::fluid) return;
+    const double Ri = P.p[q.i] < 0.0 ? -epsilon * P.p[q.i] * c.inv_rho[q.i] * c.inv_rho[q.i] : 0.0;
+    const double Rj = P.p[q.j] < 0.0 ? -epsilon * P.p[q.j] * c.inv_rho[q.j] * c.inv_rho[q.j] : 0.0;
+    const double f = q.W * inverse_W_dx, f2 = f * f;
+    s.dv -= q.gradW * (P.m[q.j] * (Ri + Rj) * f2 * f2);
+  }
+};
+
 // eq. 8-9 (Monaghan): Pi_ij = -alpha c_ij phi_ij / rho_ij where v_ij . x_ij < 0,
 // phi_ij = h v_ij . x_ij / (|x_ij|^2 + (0.1 h)^2), c_ij = c0, rho_ij = (rho_i + rho_j)/2; beta_Pi = 0.
 template <int D> struct ArtificialViscosity {

@@ -35,6 +35,7 @@ struct ModelOptions {
   double alpha_pi = 0.1;             // artificial viscosity, eq. 9 (paper: 0 < alpha < 1)
   double delta = 0.1;                // delta-SPH, eq. 16
   double beta_xsph = 0.05;           // velocity correction, eq. 34
+  double artificial_stress = 0.0;    // epsilon of Monaghan's artificial stress (0: off, the paper's model)
   double min_correction_eigenvalue = 0.2;
   double normal_threshold = 0.05;    // eq. 21's epsilon in |n| > epsilon/h (paper: 0.01; see ColourGradient)
   InterfaceConductance interface = InterfaceConductance::harmonic;

@@ -91,7 +91,7 @@ private:
   void solid_sweep();
   void colour_sweep();
   void normal_sweep();
-  template <class Interface, bool surface, bool viscous> void rates_sweep(bool flow);
+  template <class Interface, bool surface, bool viscous, bool stress> void rates_sweep(bool flow);
   void thermo_update() {
     const Stopwatch watch(times_.update);
     if (S_.options.heat) update_thermodynamic_state(P_, S_.materials, aux_.lambda, lambda_ice_);
@@ -201,7 +201,8 @@ template <int D> void Solver<D>::evaluate(bool flow) {
     with(k.sigma > 0.0, [&](auto surface) {
       with(k.mu > 0.0, [&](auto viscous) {
         using Interface = std::conditional_t<harmonic, HarmonicInterface, ArithmeticInterface>;
-        rates_sweep<Interface, surface, viscous>(flow);
+        if (S_.options.artificial_stress > 0.0) rates_sweep<Interface, surface, viscous, true>(flow);
+        else rates_sweep<Interface, surface, viscous, false>(flow);
       });
     });
   });
@@ -280,7 +281,7 @@ template <int D> void Solver<D>::normal_sweep() {
 
 // Sweep 4: the rates of density, velocity and enthalpy (eq. 12-17, 22-28, 6/14).
 // Laminar viscosity only where mu > 0, surface tension only where sigma > 0.
-template <int D> template <class Interface, bool surface, bool viscous> void Solver<D>::rates_sweep(bool flow) {
+template <int D> template <class Interface, bool surface, bool viscous, bool stress> void Solver<D>::rates_sweep(bool flow) {
   const auto c = context();
   const auto& o = S_.options;
   const auto optional = [](auto on, auto term) {
@@ -289,7 +290,9 @@ template <int D> template <class Interface, bool surface, bool viscous> void Sol
   };
   const auto flow_terms = std::tuple_cat(
       std::make_tuple(Continuity<D>{}, DensityDiffusion<D>{o.delta, S_.constants}, PressureGradient<D>{}, ArtificialViscosity<D>{o.alpha_pi}),
-      optional(std::bool_constant<viscous>{}, LaminarViscosity<D>{}), std::make_tuple(WallRepulsion<D>{}),
+      optional(std::bool_constant<viscous>{}, LaminarViscosity<D>{}),
+      optional(std::bool_constant<stress>{}, ArtificialStress<D>{o.artificial_stress, 1.0 / std::visit([&](const auto& k) { return k.W(S_.constants.dx); }, kernel_)}),
+      std::make_tuple(WallRepulsion<D>{}),
       optional(std::bool_constant<surface>{}, SurfaceTension<D>{}), std::make_tuple(VelocityCorrection<D>{o.beta_xsph}));
   const HeatConduction<D, Interface> conduction{};
   const WorkTerms<D> work{};

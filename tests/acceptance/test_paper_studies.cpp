@@ -78,13 +78,35 @@ TEST_CASE("Hu et al.: no step breaks the invariants", "[acceptance][paper]") {
 // one point by 8.2 ms). At the heat-stage start, R/dx = 8: 84 pairs closer than dx/2 among 208 liquid
 // particles at 2 m/s, 53 at 1 m/s; R/dx = 20: 302 among 1264. Not the kernel's pairing instability
 // (Wendland C2 at h = 2 dx clusters as much), nor surface tension, XSPH or the wall repulsion's lateral
-// part (each switched off in turn); the initial lattice has no such pair.
+// part (each switched off in turn); the initial lattice has no such pair. Monaghan's artificial stress
+// (a repulsion within about dx where p < 0, not in the paper) prevents them: the next test.
 TEST_CASE("Hu et al.: the impact keeps liquid particles apart", "[acceptance][paper][!mayfail]") {
   for (const Outcome* r : {&hu_slow(), &hu_fast()}) {
     INFO(r->close_pairs_at_heat_start << " liquid pairs closer than dx/2 among " << r->liquid_at_heat_start << " liquid particles");
     REQUIRE(r->liquid_at_heat_start > 0);
     CHECK(r->close_pairs_at_heat_start <= r->liquid_at_heat_start / 100);
   }
+}
+
+// Close liquid pairs at the heat-stage start with Monaghan's artificial stress at epsilon (0: the paper's model).
+long close_pairs_with_stress(double epsilon) {
+  const DropletImpact d = hu_case(2.0, 8);
+  Case<2> c = droplet_on_wall<2>(d);
+  c.model.artificial_stress = epsilon;
+  for (const auto& s : simulate(c, impact_run(d)))
+    if (s.stage == Stage::heat) return close_liquid_pairs(s, c.dx);
+  return -1;
+}
+
+// Measured (session 7): a short-range repulsion where the pressure is negative prevents the clusters,
+// R/dx = 8 at 2 m/s: 84 / 50 / 28 / 6 pairs at epsilon = 0 / 0.2 / 0.3 / 0.5; R/dx = 20: 302 / 78 / 24 / 4
+// (0.2 / 0.3 / 0.5). It is not the default: it changes the spreading (R/dx = 20, epsilon = 0.5:
+// beta_max 4.13 / 3.75 / 4.31 / 4.05 at 1 / 1.4 / 1.7 / 2 m/s, no longer rising with speed).
+TEST_CASE("Hu et al.: artificial stress keeps the impact's liquid particles apart", "[acceptance][paper]") {
+  const long paper = close_pairs_with_stress(0.0), stressed = close_pairs_with_stress(0.5);
+  INFO(paper << " close pairs with the paper's model, " << stressed << " with artificial stress 0.5");
+  REQUIRE(stressed >= 0);
+  CHECK(stressed * 5 <= paper);
 }
 
 // Known to fail at R/dx = 8 since the impact sound speed is 20 U (4.61 at 1 m/s, 4.55 at 2 m/s; at 10 U it

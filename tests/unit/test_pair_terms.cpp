@@ -53,3 +53,28 @@ TEST_CASE("delta-SPH diffusion moves density from the denser particle to the lig
   CHECK(s.drho < 0.0);
   CHECK_THAT(s.drho, WithinRel(expected, 1e-12));
 }
+
+// Monaghan's artificial stress (an option against the clustering, not the paper's model).
+TEST_CASE("artificial stress pushes apart close particles only where the pressure is negative", "[unit][fluid]") {
+  const double dx = 1e-4, r = 0.5 * dx;
+  TwoParticles two(Vec<2>(r, 0.0), 1000.0, 1000.0);
+  const double inverse_W_dx = 1.0 / two.W.W(dx);
+  const ArtificialStress<2> stress{0.2, inverse_W_dx};
+  const auto q = two.pair();
+  SECTION("no force at positive pressure") {
+    two.P.p = {100.0, 50.0};
+    RateSum<2> s;
+    stress(two.context(), q, s);
+    CHECK(s.dv.isZero());
+  }
+  SECTION("at negative pressure: -m_j (R_i + R_j) (W / W(dx))^4 grad W, R = 0.2 |p| / rho^2, away from j") {
+    two.P.p = {-400.0, 100.0};  // only i is under tension
+    RateSum<2> s;
+    stress(two.context(), q, s);
+    const double Ri = 0.2 * 400.0 / (1000.0 * 1000.0), f = q.W * inverse_W_dx;
+    const Vec<2> expected = -q.gradW * (1e-5 * Ri * f * f * f * f);
+    CHECK(s.dv[0] < 0.0);  // j sits at +x: i is pushed towards -x
+    CHECK_THAT(s.dv[0], WithinRel(expected[0], 1e-12));
+    CHECK(s.dv[1] == 0.0);
+  }
+}
