@@ -4,4 +4,4 @@ export module rime.integrate;
 export import :options;
 export import :solver;
 export import :heat_steps;
-export import :verlet;
+export import :flow_steps;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // rime.integrate:solver: one step is an ordered list of neighbour sweeps, advanced by the
 // predictor-corrector of eq. 35-36 (completed as the midpoint rule: q^{n+1} = 2 qbar^{n+1/2} - q^n)
-// or, for comparing with DualSPHysics, by its Verlet (:verlet).
+// or, for comparing with DualSPHysics, by its Verlet (both in :flow_steps).
 module;
 #include <algorithm>
 #include <chrono>
@@ -100,6 +100,8 @@ private:
   void reorder_by_cell();
   void advance(double dt, bool flow);
   void step_verlet();
+  void begin_flow_step();
+  void end_flow_step();
   void wrap_periodic(Vec<D>& x) const {
     for (int a = 0; a < D; ++a)
       if (S_.period[a] > 0.0) x[a] -= S_.period[a] * std::floor((x[a] - S_.origin[a]) / S_.period[a]);
@@ -358,21 +360,6 @@ template <int D> TimeStepBounds Solver<D>::stable_bounds(bool flow) const {
   return b;
 }
 
-// q = q0 + dt * rate for the integrated fields.
-template <int D> void Solver<D>::advance(double dt, bool flow) {
-  const Stopwatch watch(times_.update);
-  const bool heat = S_.options.heat;
-  for_each_particle(P_.size(), [&](std::size_t i) {
-    if (flow && P_.kind[i] == Kind::fluid) {
-      P_.x[i] = x0_[i] + rates_.dx[i] * dt;
-      wrap_periodic(P_.x[i]);
-      P_.v[i] = v0_[i] + rates_.dv[i] * dt;
-      P_.rho[i] = rho0_[i] + dt * rates_.drho[i];
-    }
-    if (heat && !P_.T_held[i]) P_.e[i] = e0_[i] + dt * rates_.de[i];
-  });
-}
-
 // Between steps: the rates and auxiliary fields move with their particles; the candidate lists are
 // rebuilt (their indices are stale), the pair cache is refreshed by the next evaluation.
 template <int D> void Solver<D>::reorder_by_cell() {
@@ -384,24 +371,6 @@ template <int D> void Solver<D>::reorder_by_cell() {
   if (!v_previous_.empty()) { rime::permute(v_previous_, order); rime::permute(rho_previous_, order); }
   search_.build(P_.x);
   next_reorder_ = n_ + S_.options.reorder_every;
-}
-
-template <int D> void Solver<D>::step() {
-  if (S_.options.integrator == Integrator::verlet) return step_verlet();
-  if (S_.options.reorder_every > 0 && n_ >= next_reorder_) reorder_by_cell();
-  dt_ = S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.min();
-  x0_ = P_.x; v0_ = P_.v; rho0_ = P_.rho; e0_ = P_.e; kind0_ = P_.kind;
-  last_step_flow_ = true;
-  advance(0.5 * dt_, true);  // eq. 35
-  thermo_update();
-  evaluate(true);
-  advance(dt_, true);  // eq. 36 doubled: q^{n+1} = 2 qbar^{n+1/2} - q^n = q^n + dt rate^{n+1/2}
-  heat_to_held_ += dt_ * heat_rate_to_held_;
-  thermo_update();
-  freeze_solidified(P_);
-  t_ += dt_;
-  ++n_;
-  evaluate(true);
 }
 
 }  // namespace rime

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: MIT
+// rime.integrate:flow_steps: the flow step by the paper's predictor-corrector (eq. 35-36 completed as the
+// midpoint rule), or by Integrator::verlet, one force evaluation a step (Monaghan 1989, as DualSPHysics
+// steps it), for comparing with that peer.
+module;
+#include <cmath>
+#include <cstddef>
+#include <vector>
+export module rime.integrate:flow_steps;
+import :options;
+import :solver;
+import rime.fluid;
+import rime.thermal;
+
+namespace rime {
+
+// q = q0 + dt * rate for the integrated fields.
+template <int D> void Solver<D>::advance(double dt, bool flow) {
+  const Stopwatch watch(times_.update);
+  const bool heat = S_.options.heat;
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    if (flow && P_.kind[i] == Kind::fluid) {
+      P_.x[i] = x0_[i] + rates_.dx[i] * dt;
+      wrap_periodic(P_.x[i]);
+      P_.v[i] = v0_[i] + rates_.dv[i] * dt;
+      P_.rho[i] = rho0_[i] + dt * rates_.drho[i];
+    }
+    if (heat && !P_.T_held[i]) P_.e[i] = e0_[i] + dt * rates_.de[i];
+  });
+}
+
+// Both integrators: reorder when due, choose dt, keep the step's start for undo_step ...
+template <int D> void Solver<D>::begin_flow_step() {
+  if (S_.options.reorder_every > 0 && n_ >= next_reorder_) reorder_by_cell();
+  dt_ = S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.min();
+  x0_ = P_.x; v0_ = P_.v; rho0_ = P_.rho; e0_ = P_.e; kind0_ = P_.kind;
+  last_step_flow_ = true;
+}
+// ... and, the fields advanced, book the heat into held particles, freeze, evaluate the new state.
+template <int D> void Solver<D>::end_flow_step() {
+  heat_to_held_ += dt_ * heat_rate_to_held_;
+  thermo_update();
+  freeze_solidified(P_);
+  t_ += dt_;
+  ++n_;
+  evaluate(true);
+}
+
+template <int D> void Solver<D>::step() {
+  if (S_.options.integrator == Integrator::verlet) return step_verlet();
+  begin_flow_step();
+  advance(0.5 * dt_, true);  // eq. 35
+  thermo_update();
+  evaluate(true);
+  advance(dt_, true);  // eq. 36 doubled: q^{n+1} = 2 qbar^{n+1/2} - q^n = q^n + dt rate^{n+1/2}
+  end_flow_step();
+}
+
+// x^{n+1} = x^n + dt (v^n + xsph^n) + dt^2/2 a^n, v^{n+1} = v^{n-1} + 2 dt a^n, rho^{n+1} = rho^{n-1} + 2 dt drho^n;
+// on the first step, after an undo and every verlet_euler_every steps, v and rho step from q^n with dt
+// instead, which joins the leapfrog's two chains. The enthalpy takes the forward Euler step
+// e^{n+1} = e^n + dt de^n, so its pairwise fluxes still cancel and the heat booked to held particles is exact.
+template <int D> void Solver<D>::step_verlet() {
+  const std::size_t N = P_.size();
+  const long every = S_.options.verlet_euler_every;
+  const bool euler = v_previous_.size() != N || (every > 0 && n_ % every == 0);
+  begin_flow_step();
+  v_previous_.resize(N); rho_previous_.resize(N);
+  {
+    const Stopwatch watch(times_.update);
+    const double dt = dt_, dt_chain = euler ? dt_ : 2.0 * dt_;
+    const bool heat = S_.options.heat;
+    for_each_particle(N, [&](std::size_t i) {
+      if (P_.kind[i] == Kind::fluid) {
+        P_.x[i] = x0_[i] + rates_.dx[i] * dt + rates_.dv[i] * (0.5 * dt * dt);
+        wrap_periodic(P_.x[i]);
+        P_.v[i] = (euler ? v0_[i] : v_previous_[i]) + rates_.dv[i] * dt_chain;
+        P_.rho[i] = (euler ? rho0_[i] : rho_previous_[i]) + rates_.drho[i] * dt_chain;
+      }
+      v_previous_[i] = v0_[i];
+      rho_previous_[i] = rho0_[i];
+      if (heat && !P_.T_held[i]) P_.e[i] = e0_[i] + dt * rates_.de[i];
+    });
+  }
+  end_flow_step();
+}
+
+}  // namespace rime
