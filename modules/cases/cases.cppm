@@ -29,6 +29,7 @@ struct DropletImpact {
   double wall_width = 20.0;         // in R_d (2-D drops spread past 6 R_d at 2 m/s)
   int wall_layers = 0;              // 0: enough for a full kernel support
   double gap = 1.0;                 // initial gap between droplet and wall, in dx (0: touching)
+  double artificial_stress = 0.0;   // epsilon of Monaghan's artificial stress (ModelOptions), 0: the paper's model
   bool heat = true;
   // eq. 31-33; the paper's studies turn it on (hu_case): its eq. 33, alpha ~ v^-0.99, is where the
   // paper's icing time gets its fall with impact speed. Off here, so a bare DropletImpact has ice of
@@ -45,6 +46,8 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   require(d.wall_temperature > -273.15, "wall temperature", d.wall_temperature, "> -273.15 C");
   require(d.wall_width >= 2.0, "wall width", d.wall_width, ">= 2 droplet radii");
   require(d.gap >= 0.0 && d.gap <= 100.0, "gap", d.gap, "[0, 100] dx");
+  // 1.0 was unstable at R/dx = 20 (2 m/s); 0.5 prevents the impact's clusters
+  require(d.artificial_stress >= 0.0 && d.artificial_stress <= 0.8, "artificial stress epsilon", d.artificial_stress, "[0, 0.8]");
   require(d.ice.alpha0 > 0.0 && d.ice.alpha0 <= 10.0, "ice correction alpha_0", d.ice.alpha0, "(0, 10]");
   require(d.ice.X >= 0.0 && d.ice.X <= 1.0, "ice correction influence factor X", d.ice.X, "[0, 1]");
   Case<D> c;
@@ -69,6 +72,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   // R/dx = 16 and 20 (3 dx deep); at 20 U none at R/dx = 20 and 30.
   if (d.sound_speed <= 0.0) c.sound_speed = 2.0 * default_sound_speed(c);
   c.model.ice = d.ice;
+  c.model.artificial_stress = d.artificial_stress;
   return c;
 }
 

@@ -53,6 +53,7 @@ influence = 0.8
 resolution = 12
 sound_speed = 30
 gap = 0.5
+artificial_stress = 0.3
 )");
   CHECK(d.radius == 1e-3);
   CHECK(d.speed == 1.5);
@@ -71,6 +72,7 @@ gap = 0.5
   CHECK(d.cells == 12);
   CHECK(d.sound_speed == 30.0);
   CHECK(d.gap == 0.5);
+  CHECK(d.artificial_stress == 0.3);
 }
 
 TEST_CASE("the dimensionless alternatives set sigma and mu", "[case-file]") {
@@ -87,6 +89,7 @@ TEST_CASE("case-file mistakes name the file, line, key, value and range", "[case
   CHECK_THAT(error_of("[surface]\ncontact_angle = 180\n"), ContainsSubstring("surface.contact_angle"));
   CHECK_THAT(error_of("[wall]\ntemperature = 5\n"), ContainsSubstring("wall.temperature"));
   CHECK_THAT(error_of("[numerics]\nresolution = 10.5\n"), ContainsSubstring("whole number"));
+  CHECK_THAT(error_of("[numerics]\nartificial_stress = 1.0\n"), ContainsSubstring("numerics.artificial_stress = 1.000000 is out of range"));
   CHECK_THAT(error_of("[surface]\nsigma = 0.07\nweber = 100\n"), ContainsSubstring("not both"));
   CHECK_THAT(error_of("[ice]\ncorrection = 1\n"), ContainsSubstring("ice.correction must be true or false"));
   CHECK_THAT(error_of("[ice]\ninfluence = 1.5\n"), ContainsSubstring("ice.influence"));
