@@ -156,7 +156,7 @@ inline Case<2> dam_break_case(const DamBreak& d) {
   }
   const double a = std::round(d.a / d.dx) * d.dx, W = std::round(d.tank * d.a / d.dx) * d.dx,
                H = std::round(d.walls * d.a / d.dx) * d.dx;
-  if (d.peer_matched) c.sound_speed = 20.0 * std::sqrt(std::abs(c.gravity) * 2.0 * a);
+  if (d.peer_matched) c.sound_speed = 20.0 * std::sqrt(c.gravity * 2.0 * a);
   const int L = d.peer_matched ? 2 : wall_layers(Gaussian<2>{c.model.h_over_dx * d.dx}.support(), d.dx);
   const double t = L * d.dx;
   c.bodies.push_back({Box<2>{Vec<2>(0.0, 0.0), Vec<2>(a, 2.0 * a)}, Kind::fluid});

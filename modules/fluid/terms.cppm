@@ -64,7 +64,8 @@ template <int D> struct PressureGradient {
 
 // Against the tensile instability (not in the paper): Monaghan's (2000) artificial stress, where the
 // pressure is negative, -sum_j m_j (R_i + R_j) f_ij^4 grad_i W_ij with R = epsilon |p| / rho^2 for p < 0
-// (0 otherwise) and f_ij = W_ij / W(dx); liquid pairs only. It repels only particles closer than dx.
+// (0 otherwise) and f_ij = W_ij / W(dx); liquid pairs only. The fourth power puts nearly all of it on
+// pairs closer than about dx.
 template <int D> struct ArtificialStress {
   double epsilon;
   double inverse_W_dx;  // 1 / W(dx)
