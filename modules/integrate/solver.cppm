@@ -165,9 +165,9 @@ Solver<D>::Solver(SolverSetup<D> setup, const SolverState<D>& st)
       lambda_ice_(S_.options.ice.lambda_ice(S_.wall_conductivity, S_.materials.at(0).lambda_s, S_.impact_speed)),
       search_(std::visit([](const auto& k) { return k.support(); }, kernel_), S_.options.neighbour_skin * S_.constants.h, S_.period,
               S_.origin),
-      aux_(st.aux), rates_(st.rates), bounds_(st.bounds), pairs_fresh_(st.pairs_fresh),
-      heat_rate_to_held_(st.heat_rate_to_held), heat_to_held_(st.heat_to_held), t_(st.t), dt_(st.dt), dt_heat_(st.dt_heat),
-      n_(st.step), next_reorder_(st.next_reorder), v_previous_(st.v_previous), rho_previous_(st.rho_previous) {
+      aux_(st.aux), rates_(st.rates), bounds_(st.bounds), v_previous_(st.v_previous), rho_previous_(st.rho_previous),
+      pairs_fresh_(st.pairs_fresh), heat_rate_to_held_(st.heat_rate_to_held), heat_to_held_(st.heat_to_held), t_(st.t), dt_(st.dt),
+      dt_heat_(st.dt_heat), n_(st.step), next_reorder_(st.next_reorder) {
   const std::size_t N = P_.size();
   require(st.neighbour_reference.size() == N && aux_.lambda.size() == N && rates_.de.size() == N,
           "saved solver state: particles", N, "equal to the saved state's");

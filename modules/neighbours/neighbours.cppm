@@ -22,9 +22,10 @@ template <int D> Vec<D> minimum_image(Vec<D> d, const Vec<D>& period) {
   return d;
 }
 
-// Per-pair cache in CSR layout: the pairs of particle i sit at [start[i], start[i] + count[i]).
+// Per-pair cache in CSR layout: the pairs of particle i sit at [start[i], start[i] + count[i]), at
+// the front of i's candidate range (so the slots beyond count[i] are unused).
 // Pair lists are full (j sees i and i sees j) so every sweep is a gather: deterministic, no atomics.
-// 12 bytes a pair (8 for the Gaussian): x_ij is recomputed from the positions (a subtraction; the
+// 12 bytes a candidate (8 for the Gaussian): x_ij is recomputed from the positions (a subtraction; the
 // sweeps read x_j's neighbourhood anyway) and the kernel values are stored in single precision. Both
 // directions of a pair round the same double to the same float, so the antisymmetric sums still
 // conserve momentum and energy to round-off; the relative rounding, 6e-8, is far below the kernel's
@@ -75,46 +76,34 @@ public:
 
   void build(const std::vector<Vec<D>>& x);
 
-  // Writes j, W and grad W for every candidate pair within the kernel support, packed: a first pass
-  // counts them (r^2 only), so the cache holds pairs, not candidates (the skin's 15-30 % more).
+  // Writes j, W and grad W for every candidate pair within the kernel support in one pass: the pairs
+  // of i fill the front of its candidate range (start[i] is the candidates' start), so no counting
+  // pass is needed; the tail of each range, the skin's 15-30 % more, is left unused.
   template <class K> void refresh(const std::vector<Vec<D>>& x, const K& kernel, PairList<D>& out) const {
     const std::size_t n = x.size();
     const double support2 = kernel.support() * kernel.support();
     const K kern = kernel;  // a local copy: its constants stay in registers
-    // one predicate for both passes (false for NaN, so the counts and the fill agree)
-    const auto inside = [&](std::size_t i, std::uint32_t jj, double& r2) {
-      r2 = separation(x[i], x[jj]).squaredNorm();
-      return r2 < support2;
-    };
     out.period = period_;
+    out.start = start_;
     out.count.resize(n);
-    out.start.resize(n + 1);
-#pragma omp parallel for schedule(static, 64)
-    for (std::size_t i = 0; i < n; ++i) {
-      std::uint32_t count = 0;
-      double r2;
-      for (std::uint32_t c = start_[i]; c < start_[i + 1]; ++c) count += inside(i, cand_[c], r2) ? 1 : 0;
-      out.count[i] = count;
-    }
-    out.start[0] = 0;
-    for (std::size_t i = 0; i < n; ++i) out.start[i + 1] = out.start[i] + out.count[i];
     out.W_per_dW = kern.W_per_dW();
     const bool store_W = out.W_per_dW == 0.0;
-    out.j.resize(out.start[n]);
-    out.W.resize(store_W ? out.start[n] : 0);
-    out.dW.resize(out.start[n]);
+    out.j.resize(cand_.size());
+    out.W.resize(store_W ? cand_.size() : 0);
+    out.dW.resize(cand_.size());
 #pragma omp parallel for schedule(static, 64)
     for (std::size_t i = 0; i < n; ++i) {
-      std::uint32_t k = out.start[i];
-      double r2;
+      std::uint32_t k = start_[i];
       for (std::uint32_t c = start_[i]; c < start_[i + 1]; ++c) {
         const std::uint32_t jj = cand_[c];
-        if (!inside(i, jj, r2)) continue;
+        const double r2 = separation(x[i], x[jj]).squaredNorm();
+        if (!(r2 < support2)) continue;  // also for NaN
         const KernelValues w = kern.values(r2);
         out.j[k] = jj; out.dW[k] = static_cast<float>(w.dW);
         if (store_W) out.W[k] = static_cast<float>(w.W);
         ++k;
       }
+      out.count[i] = k - start_[i];
     }
   }
 
