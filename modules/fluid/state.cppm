@@ -84,6 +84,12 @@ template <class F> void for_each_particle(std::size_t n, F&& f) {
   for (std::size_t i = 0; i < n; ++i) f(i);
 }
 
+// for_each_particle for a loop of a few nanoseconds a particle: one thread below light_loop_threads_from.
+template <class F> void for_each_particle_light(std::size_t n, F&& f) {
+#pragma omp parallel for schedule(static, 64) if (n >= light_loop_threads_from)
+  for (std::size_t i = 0; i < n; ++i) f(i);
+}
+
 // Calls term(pair) for every neighbour j of i, in the pair list's fixed order.
 // x: the positions the pair list was refreshed with; pairs with skip(j) true are passed over.
 // Inlined so that the pair terms keep their sums in registers instead of memory.

@@ -18,7 +18,7 @@ namespace rime {
 template <int D> void Solver<D>::advance(double dt, bool flow) {
   const Stopwatch watch(times_.update);
   const bool heat = S_.options.heat;
-  for_each_particle(P_.size(), [&](std::size_t i) {
+  for_each_particle_light(P_.size(), [&](std::size_t i) {
     if (flow && P_.kind[i] == Kind::fluid) {
       P_.x[i] = x0_[i] + rates_.dx[i] * dt;
       wrap_periodic(P_.x[i]);
@@ -70,7 +70,7 @@ template <int D> void Solver<D>::step_verlet() {
     const Stopwatch watch(times_.update);
     const double dt = dt_, dt_chain = euler ? dt_ : 2.0 * dt_;
     const bool heat = S_.options.heat;
-    for_each_particle(N, [&](std::size_t i) {
+    for_each_particle_light(N, [&](std::size_t i) {
       if (P_.kind[i] == Kind::fluid) {
         P_.x[i] = x0_[i] + rates_.dx[i] * dt + rates_.dv[i] * (0.5 * dt * dt);
         wrap_periodic(P_.x[i]);

@@ -75,7 +75,7 @@ template <int D> void Solver<D>::step_heat_implicit(const ImplicitHeatOptions& o
     // The conservative update: the implicit temperatures drive the antisymmetric pair fluxes, so
     // total energy is conserved to round-off whatever the Newton residual.
     evaluate(false);
-    for_each_particle(P_.size(), [&](std::size_t i) { if (!P_.T_held[i]) P_.e[i] = e0_[i] + dt * rates_.de[i]; });
+    for_each_particle_light(P_.size(), [&](std::size_t i) { if (!P_.T_held[i]) P_.e[i] = e0_[i] + dt * rates_.de[i]; });
     heat_to_held_ += dt * heat_rate_to_held_;
     thermo_update();
     freeze_solidified(P_);

@@ -179,7 +179,7 @@ Solver<D>::Solver(SolverSetup<D> setup, const SolverState<D>& st)
 template <int D> void Solver<D>::evaluate(bool flow) {
   const auto& k = S_.constants;
   inv_rho_.resize(P_.size());
-  for_each_particle(P_.size(), [&](std::size_t i) {
+  for_each_particle_light(P_.size(), [&](std::size_t i) {
     if (P_.kind[i] == Kind::fluid) P_.p[i] = equation_of_state(P_.rho[i], k.rho0, k.c0);
     inv_rho_[i] = 1.0 / P_.rho[i];
   });
@@ -337,7 +337,7 @@ template <int D> TimeStepBounds Solver<D>::stable_bounds(bool flow) const {
   const auto& C = S_.options.dt_coefficients;
   const double h = k.h;
   double vmax = 0.0, fmax = 0.0, diffusivity = 0.0;  // maxima: the same for any thread count
-#pragma omp parallel for schedule(static, 64) reduction(max : vmax, fmax, diffusivity)
+#pragma omp parallel for schedule(static, 64) reduction(max : vmax, fmax, diffusivity) if (P_.size() >= light_loop_threads_from)
   for (std::size_t i = 0; i < P_.size(); ++i) {
     if (flow && P_.kind[i] == Kind::fluid) {
       vmax = std::max(vmax, P_.v[i].norm());

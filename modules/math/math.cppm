@@ -5,6 +5,7 @@ module;
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,11 @@ template <int D> using Mat = Eigen::Matrix<double, D, D>;
 
 inline constexpr double pi = std::numbers::pi;
 inline constexpr double standard_gravity = 9.81;  // m/s^2
+
+// Loops of a few nanoseconds a particle (an update, the equation of state, a maximum) run on one thread
+// below this many particles: waking the second thread costs more than the loop (about 13 us a parallel
+// region on a 2-core VM with KMP_BLOCKTIME=0, and a flow step has about 28). The order never matters there.
+inline constexpr std::size_t light_loop_threads_from = 32768;
 
 // The wall normal: the last axis points up, away from the wall.
 template <int D> Vec<D> up() { return Vec<D>::Unit(D - 1); }

@@ -153,7 +153,7 @@ private:
   Grid make_grid(const std::vector<Vec<D>>& x) const;
   bool moved_too_far(const std::vector<Vec<D>>& x) const {
     double worst = 0.0;
-#pragma omp parallel for reduction(max : worst) schedule(static)
+#pragma omp parallel for reduction(max : worst) schedule(static) if (x.size() >= light_loop_threads_from)
     for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, separation(x[i], x0_[i]).squaredNorm());
     return !(std::sqrt(worst) <= 0.5 * skin_);  // also true for NaN positions
   }

@@ -26,7 +26,7 @@ struct IceConductivityCorrection {
 template <int D>
 void update_thermodynamic_state(Particles<D>& P, const std::vector<Material>& materials,
                                 std::vector<double>& lambda, double lambda_ice) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (P.size() >= light_loop_threads_from)
   for (std::size_t i = 0; i < P.size(); ++i) {
     const Material& mat = materials[P.material[i]];
     if (!P.T_held[i]) P.T[i] = mat.curve.temperature(P.e[i]);
