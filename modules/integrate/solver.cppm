@@ -98,6 +98,12 @@ private:
   }
   TimeStepBounds stable_bounds(bool flow) const;
   void reorder_by_cell();
+  // Wall particles never move (ice may melt back on an undone step, so only walls count)
+  void mark_walls_fixed() {
+    std::vector<std::uint8_t> fixed(P_.size());
+    for (std::size_t i = 0; i < P_.size(); ++i) fixed[i] = P_.kind[i] == Kind::wall;
+    search_.set_fixed(std::move(fixed));
+  }
   void advance(double dt, bool flow);
   void step_verlet();
   void begin_flow_step();
@@ -153,6 +159,7 @@ Solver<D>::Solver(SolverSetup<D> setup)
   aux_.resize(N);
   rates_.resize(N);
   for (auto m : P_.material) require(m < S_.materials.size(), "particle material index", m, "< number of materials");
+  mark_walls_fixed();
   update_thermodynamic_state(P_, S_.materials, aux_.lambda, lambda_ice_);  // T, phi, lambda from e
   evaluate(true);
 }
@@ -172,6 +179,7 @@ Solver<D>::Solver(SolverSetup<D> setup, const SolverState<D>& st)
   require(st.neighbour_reference.size() == N && aux_.lambda.size() == N && rates_.de.size() == N,
           "saved solver state: particles", N, "equal to the saved state's");
   for (auto m : P_.material) require(m < S_.materials.size(), "particle material index", m, "< number of materials");
+  mark_walls_fixed();
   search_.build(st.neighbour_reference);  // the same candidate lists, so the same pair order
   std::visit([&](const auto& kern) { search_.refresh(P_.x, kern, pairs_); }, kernel_);
 }
@@ -369,6 +377,7 @@ template <int D> void Solver<D>::reorder_by_cell() {
   aux_.permute(order);
   rates_.permute(order);
   if (!v_previous_.empty()) { rime::permute(v_previous_, order); rime::permute(rho_previous_, order); }
+  mark_walls_fixed();
   search_.build(P_.x);
   next_reorder_ = n_ + S_.options.reorder_every;
 }

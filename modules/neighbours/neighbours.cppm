@@ -37,6 +37,7 @@ template <int D> struct PairList {
   std::vector<float> dW;      // grad_i W_ij = x_ij dW (uncorrected)
   double W_per_dW = 0.0;
   Vec<D> period = Vec<D>::Zero();
+  std::size_t filled_at_build = 0;  // NeighbourSearch::builds() when every list was last written (0: never)
   double kernel(std::size_t k) const { return W_per_dW != 0.0 ? W_per_dW * static_cast<double>(dW[k]) : static_cast<double>(W[k]); }
   // x_i - x_j for slot k of particle i, from the positions the list was refreshed with
   Vec<D> xij(const std::vector<Vec<D>>& x, std::size_t i, std::size_t k) const { return minimum_image<D>(x[i] - x[j[k]], period); }
@@ -83,6 +84,8 @@ public:
     const std::size_t n = x.size();
     const double support2 = kernel.support() * kernel.support();
     const K kern = kernel;  // a local copy: its constants stay in registers
+    // lists among fixed particles only are the same as at the last refresh of this build
+    const bool keep_still = out.filled_at_build == builds_ && out.j.size() == cand_.size() && still_.size() == n;
     out.period = period_;
     out.start = start_;
     out.count.resize(n);
@@ -93,6 +96,7 @@ public:
     out.dW.resize(cand_.size());
 #pragma omp parallel for schedule(static, 64)
     for (std::size_t i = 0; i < n; ++i) {
+      if (keep_still && still_[i]) continue;
       std::uint32_t k = start_[i];
       for (std::uint32_t c = start_[i]; c < start_[i + 1]; ++c) {
         const std::uint32_t jj = cand_[c];
@@ -105,7 +109,13 @@ public:
       }
       out.count[i] = k - start_[i];
     }
+    out.filled_at_build = builds_;
   }
+
+  // Marks the particles that never move (fixed walls; 1 = fixed), by index; from the next build on, a
+  // fixed particle whose candidates are all fixed keeps its pair list through that build's refreshes.
+  // Most of a wall is such: 3158 of 3200 wall particles in the Hu case at R/dx = 40.
+  void set_fixed(std::vector<std::uint8_t> fixed) { fixed_ = std::move(fixed); }
 
   // Candidate neighbours of i (within radius + skin at the last build).
   template <class F> void for_each_candidate(std::size_t i, F&& f) const {
@@ -162,6 +172,7 @@ private:
   Vec<D> period_, origin_;
   std::vector<Vec<D>> x0_;
   std::vector<std::uint32_t> start_, cand_;
+  std::vector<std::uint8_t> fixed_, still_;  // still_[i]: i and all its candidates fixed
   std::size_t builds_ = 0;
 };
 
@@ -254,6 +265,10 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
     std::uint32_t k = start_[i];
     visit(i, [&](std::uint32_t jj) { cand_[k++] = jj; });
   }
+  still_.assign(fixed_.size() == n ? n : 0, 0);
+#pragma omp parallel for schedule(static, 64)
+  for (std::size_t i = 0; i < still_.size(); ++i)
+    still_[i] = fixed_[i] && std::all_of(cand_.begin() + start_[i], cand_.begin() + start_[i + 1], [&](std::uint32_t jj) { return fixed_[jj] != 0; });
   x0_ = x;
   ++builds_;
 }

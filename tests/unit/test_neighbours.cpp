@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch_test_macros.hpp>
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <random>
 #include <set>
 #include <utility>
@@ -65,4 +67,33 @@ TEST_CASE("the candidate lists are rebuilt only after a displacement of half the
   x[3][1] += 0.01;
   search.update(x);
   CHECK(search.builds() == 2);
+}
+
+TEST_CASE("pair lists among fixed particles, kept between refreshes, equal a full refresh", "[neighbours]") {
+  auto x = cloud<2>(1500, 1.0, 0.05, 11u);
+  std::vector<std::uint8_t> fixed(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) fixed[i] = x[i][1] < 0.5;  // the lower half never moves
+  NeighbourSearch<2> search(0.05, 0.01);
+  search.set_fixed(fixed);
+  search.build(x);
+  const Gaussian<2> kernel{0.05 / 3.0};
+  PairList<2> kept;
+  search.refresh(x, kernel, kept);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (!fixed[i]) x[i] += Vec<2>(0.004 * std::cos(double(i)), 0.004 * std::sin(double(i)));  // < skin / 2: no build
+  search.update(x);
+  REQUIRE(search.builds() == 1);
+  search.refresh(x, kernel, kept);
+  PairList<2> full;  // a new list: every particle's pairs written
+  search.refresh(x, kernel, full);
+  REQUIRE(kept.count == full.count);
+  std::size_t compared = 0, moved_pairs = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (auto k = full.start[i]; k < full.start[i] + full.count[i]; ++k, ++compared) {
+      REQUIRE(kept.j[k] == full.j[k]);
+      REQUIRE(kept.dW[k] == full.dW[k]);
+      moved_pairs += !fixed[i] || !fixed[full.j[k]];
+    }
+  CHECK(compared > 10 * x.size());
+  CHECK(moved_pairs > compared / 4);  // the moving half changed pairs the kept lists must not hide
 }
