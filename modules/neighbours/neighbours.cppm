@@ -38,6 +38,7 @@ template <int D> struct PairList {
   double W_per_dW = 0.0;
   Vec<D> period = Vec<D>::Zero();
   std::size_t filled_at_build = 0;  // NeighbourSearch::builds() when every list was last written (0: never)
+  double support = 0.0;             // the kernel's, with W_per_dW naming the kernel the lists hold
   double kernel(std::size_t k) const { return W_per_dW != 0.0 ? W_per_dW * static_cast<double>(dW[k]) : static_cast<double>(W[k]); }
   // x_i - x_j for slot k of particle i, from the positions the list was refreshed with
   Vec<D> xij(const std::vector<Vec<D>>& x, std::size_t i, std::size_t k) const { return minimum_image<D>(x[i] - x[j[k]], period); }
@@ -84,8 +85,10 @@ public:
     const std::size_t n = x.size();
     const double support2 = kernel.support() * kernel.support();
     const K kern = kernel;  // a local copy: its constants stay in registers
-    // lists among fixed particles only are the same as at the last refresh of this build
-    const bool keep_still = out.filled_at_build == builds_ && out.j.size() == cand_.size() && still_.size() == n;
+    // lists among fixed particles only are the same as at the last refresh of this build with this kernel
+    const bool keep_still = out.filled_at_build == builds_ && out.j.size() == cand_.size() && still_.size() == n &&
+                            out.support == kernel.support() && out.W_per_dW == kern.W_per_dW();
+    out.support = kernel.support();
     out.period = period_;
     out.start = start_;
     out.count.resize(n);

@@ -96,4 +96,13 @@ TEST_CASE("pair lists among fixed particles, kept between refreshes, equal a ful
     }
   CHECK(compared > 10 * x.size());
   CHECK(moved_pairs > compared / 4);  // the moving half changed pairs the kept lists must not hide
+  const Gaussian<2> narrower{0.04 / 3.0};  // another kernel on the same lists: nothing may be kept
+  search.refresh(x, narrower, kept);
+  PairList<2> fresh;
+  search.refresh(x, narrower, fresh);
+  REQUIRE(kept.count == fresh.count);
+  bool same = true;  // the used slots only: the tail of each candidate range is left as it was
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (auto k = fresh.start[i]; k < fresh.start[i] + fresh.count[i]; ++k) same = same && kept.j[k] == fresh.j[k] && kept.dW[k] == fresh.dW[k];
+  CHECK(same);
 }
