@@ -24,7 +24,8 @@ inline constexpr double standard_gravity = 9.81;  // m/s^2
 
 // Loops of a few nanoseconds a particle (an update, the equation of state, a maximum) run on one thread
 // below this many particles: waking the second thread costs more than the loop (about 13 us a parallel
-// region on a 2-core VM with KMP_BLOCKTIME=0, and a flow step has about 28). The order never matters there.
+// region on a 2-core VM with KMP_BLOCKTIME=0; a Hu flow step had 28 regions, 16 with this). The order
+// never matters there.
 inline constexpr std::size_t light_loop_threads_from = 32768;
 
 // The wall normal: the last axis points up, away from the wall.
