@@ -96,10 +96,13 @@ template <class F> void for_each_particle_light(std::size_t n, F&& f) {
 template <int D, class F, class Skip>
 [[gnu::always_inline]] inline void for_each_pair(const PairList<D>& pl, const std::vector<Vec<D>>& x, const AuxFields<D>& aux, std::size_t i, F&& f, Skip&& skip) {
   const std::uint32_t b = pl.start[i], e = b + pl.count[i];
+  const std::uint32_t* candidates = pl.candidates.data() + b;
+  const std::uint16_t* slot = pl.slot.data();
+  const Vec<D> xi = x[i];
   for (std::uint32_t k = b; k < e; ++k) {
-    const std::size_t j = pl.j[k];
+    const std::size_t j = candidates[slot[k]];
     if (skip(j)) continue;
-    const Vec<D> xij = pl.xij(x, i, k);
+    const Vec<D> xij = minimum_image<D>(xi - x[j], pl.period);
     const Vec<D> gradW = pl.gradW(xij, k);
     f(Pair<D>{i, j, xij.norm(), pl.kernel(k), xij, gradW, aux.L[i] * gradW});
   }

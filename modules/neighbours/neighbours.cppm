@@ -7,6 +7,7 @@ module;
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 export module rime.neighbours;
@@ -22,26 +23,34 @@ template <int D> Vec<D> minimum_image(Vec<D> d, const Vec<D>& period) {
   return d;
 }
 
-// Per-pair cache in CSR layout: the pairs of particle i sit at [start[i], start[i] + count[i]), at
-// the front of i's candidate range (so the slots beyond count[i] are unused).
+// Per-pair cache in CSR layout over the candidate lists of the NeighbourSearch that refreshed it: the
+// pairs of particle i sit at [start[i], start[i] + count[i]), at the front of i's candidate range (so
+// the slots beyond count[i] are unused), and pair k of i is candidate start[i] + slot[k]: a 2-byte
+// offset instead of a 4-byte index. start and candidates are views of that search, valid until its
+// next build (the solver refreshes right after every build).
 // Pair lists are full (j sees i and i sees j) so every sweep is a gather: deterministic, no atomics.
-// 12 bytes a candidate (8 for the Gaussian): x_ij is recomputed from the positions (a subtraction; the
-// sweeps read x_j's neighbourhood anyway) and the kernel values are stored in single precision. Both
-// directions of a pair round the same double to the same float, so the antisymmetric sums still
-// conserve momentum and energy to round-off; the relative rounding, 6e-8, is far below the kernel's
-// own discretisation error. A kernel whose W is a constant times W'/r (the Gaussian: W = -h^2/2 W'/r)
-// stores W'/r only.
+// 10 bytes a candidate (6 for the Gaussian) besides the candidate itself: x_ij is recomputed from the
+// positions (a subtraction; the sweeps read x_j's neighbourhood anyway) and the kernel values are
+// stored in single precision. Both directions of a pair round the same double to the same float, so
+// the antisymmetric sums still conserve momentum and energy to round-off; the relative rounding, 6e-8,
+// is far below the kernel's own discretisation error. A kernel whose W is a constant times W'/r (the
+// Gaussian: W = -h^2/2 W'/r) stores W'/r only.
 template <int D> struct PairList {
-  std::vector<std::uint32_t> start, count, j;
+  std::span<const std::uint32_t> start, candidates;
+  std::vector<std::uint32_t> count;
+  std::vector<std::uint16_t> slot;
   std::vector<float> W;       // empty where W_per_dW != 0
   std::vector<float> dW;      // grad_i W_ij = x_ij dW (uncorrected)
   double W_per_dW = 0.0;
   Vec<D> period = Vec<D>::Zero();
   std::size_t filled_at_build = 0;  // NeighbourSearch::builds() when every list was last written (0: never)
   double support = 0.0;             // the kernel's, with W_per_dW naming the kernel the lists hold
+  // j of slot k, with b = start[i] (the sweeps hold it already)
+  std::uint32_t j_at(std::uint32_t b, std::size_t k) const { return candidates[b + slot[k]]; }
+  std::uint32_t j(std::size_t i, std::size_t k) const { return j_at(start[i], k); }
   double kernel(std::size_t k) const { return W_per_dW != 0.0 ? W_per_dW * static_cast<double>(dW[k]) : static_cast<double>(W[k]); }
   // x_i - x_j for slot k of particle i, from the positions the list was refreshed with
-  Vec<D> xij(const std::vector<Vec<D>>& x, std::size_t i, std::size_t k) const { return minimum_image<D>(x[i] - x[j[k]], period); }
+  Vec<D> xij(const std::vector<Vec<D>>& x, std::size_t i, std::size_t k) const { return minimum_image<D>(x[i] - x[j(i, k)], period); }
   Vec<D> gradW(const Vec<D>& xij, std::size_t k) const { return xij * static_cast<double>(dW[k]); }
   std::size_t pairs() const {
     std::size_t n = 0;
@@ -78,7 +87,7 @@ public:
 
   void build(const std::vector<Vec<D>>& x);
 
-  // Writes j, W and grad W for every candidate pair within the kernel support in one pass: the pairs
+  // Writes the slot, W and grad W of every candidate pair within the kernel support in one pass: the pairs
   // of i fill the front of its candidate range (start[i] is the candidates' start), so no counting
   // pass is needed; the tail of each range, the skin's 15-30 % more, is left unused.
   template <class K> void refresh(const std::vector<Vec<D>>& x, const K& kernel, PairList<D>& out) const {
@@ -86,15 +95,16 @@ public:
     const double support2 = kernel.support() * kernel.support();
     const K kern = kernel;  // a local copy: its constants stay in registers
     // lists among fixed particles only are the same as at the last refresh of this build with this kernel
-    const bool keep_still = out.filled_at_build == builds_ && out.j.size() == cand_.size() && still_.size() == n &&
+    const bool keep_still = out.filled_at_build == builds_ && out.candidates.data() == cand_.data() && out.slot.size() == cand_.size() && still_.size() == n &&
                             out.support == kernel.support() && out.W_per_dW == kern.W_per_dW();
     out.support = kernel.support();
     out.period = period_;
     out.start = start_;
+    out.candidates = cand_;
     out.count.resize(n);
     out.W_per_dW = kern.W_per_dW();
     const bool store_W = out.W_per_dW == 0.0;
-    out.j.resize(cand_.size());
+    out.slot.resize(cand_.size());
     out.W.resize(store_W ? cand_.size() : 0);
     out.dW.resize(cand_.size());
 #pragma omp parallel for schedule(static, 64)
@@ -106,7 +116,7 @@ public:
         const double r2 = separation(x[i], x[jj]).squaredNorm();
         if (!(r2 < support2)) continue;  // also for NaN
         const KernelValues w = kern.values(r2);
-        out.j[k] = jj; out.dW[k] = static_cast<float>(w.dW);
+        out.slot[k] = static_cast<std::uint16_t>(c - start_[i]); out.dW[k] = static_cast<float>(w.dW);
         if (store_W) out.W[k] = static_cast<float>(w.W);
         ++k;
       }
@@ -119,6 +129,9 @@ public:
   // fixed particle whose candidates are all fixed keeps its pair list through that build's refreshes.
   // Most of a wall is such: 3158 of 3200 wall particles in the Hu case at R/dx = 40.
   void set_fixed(std::vector<std::uint8_t> fixed) { fixed_ = std::move(fixed); }
+
+  // i and all its candidates fixed (set_fixed) at the last build: its pairs are all among fixed particles
+  bool still(std::size_t i) const { return i < still_.size() && still_[i]; }
 
   // Candidate neighbours of i (within radius + skin at the last build).
   template <class F> void for_each_candidate(std::size_t i, F&& f) const {
@@ -261,7 +274,13 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
     visit(i, [&](std::uint32_t) { ++count; });
     start_[i + 1] = count;
   }
-  for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
+  constexpr std::uint32_t most_candidates = std::numeric_limits<std::uint16_t>::max() + 1;  // PairList::slot
+  for (std::size_t i = 0; i < n; ++i) {
+    if (start_[i + 1] > most_candidates)
+      throw InstabilityError("neighbour search: particle " + std::to_string(i) + " has " + std::to_string(start_[i + 1]) +
+                             " candidate neighbours, more than " + std::to_string(most_candidates) + " (h/dx too large, or particles piled up)");
+    start_[i + 1] += start_[i];
+  }
   cand_.resize(start_[n]);
 #pragma omp parallel for schedule(static, 64)
   for (std::size_t i = 0; i < n; ++i) {

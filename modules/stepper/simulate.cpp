@@ -57,7 +57,7 @@ template <int D> std::vector<std::uint8_t> detached_particles(const Solver<D>& s
     const std::size_t i = queue.back();
     queue.pop_back();
     for (auto k = pl.start[i]; k < pl.start[i] + pl.count[i]; ++k)
-      if (!reached[pl.j[k]] && pl.xij(P.x, i, k).norm() < contact) { reached[pl.j[k]] = 1; queue.push_back(pl.j[k]); }
+      if (const auto j = pl.j(i, k); !reached[j] && pl.xij(P.x, i, k).norm() < contact) { reached[j] = 1; queue.push_back(j); }
   }
   for (auto& r : reached) r = !r;
   return reached;

@@ -27,15 +27,15 @@ template <int D, class Interface> void build_pattern(const Particles<D>& P, cons
   m.outer[0] = 0;
   for (std::size_t i = 0; i < n; ++i) m.outer[i + 1] = m.outer[i] + 1 + static_cast<int>(pl.count[i]);
   m.inner.resize(static_cast<std::size_t>(m.outer[n]));
-  m.geometry.resize(pl.j.size());
+  m.geometry.resize(pl.slot.size());
 #pragma omp parallel for schedule(static, 64)
   for (std::size_t i = 0; i < n; ++i) {
     int k = m.outer[i];
     m.inner[k++] = static_cast<int>(i);
     for (auto p = pl.start[i]; p < pl.start[i] + pl.count[i]; ++p) {
-      m.inner[k++] = static_cast<int>(pl.j[p]);
+      m.inner[k++] = static_cast<int>(pl.j(i, p));
       const Vec<D> xij = pl.xij(P.x, i, p);
-      const Pair<D> q{i, pl.j[p], xij.norm(), pl.kernel(p), xij, pl.gradW(xij, p), pl.gradW(xij, p)};
+      const Pair<D> q{i, pl.j(i, p), xij.norm(), pl.kernel(p), xij, pl.gradW(xij, p), pl.gradW(xij, p)};
       m.geometry[p] = HeatConduction<D, Interface>::geometry(P.V(i), P.V(q.j), h, q);
     }
   }
@@ -48,7 +48,7 @@ ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pl, co
                                       std::vector<double>& lambda, const ImplicitHeatOptions& o, ImplicitPattern& pattern) {
   using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
   const std::size_t n = P.size();
-  if (pattern.outer.size() != n + 1 || pattern.geometry.size() != pl.j.size()) build_pattern<D, Interface>(P, pl, h, pattern);
+  if (pattern.outer.size() != n + 1 || pattern.geometry.size() != pl.slot.size()) build_pattern<D, Interface>(P, pl, h, pattern);
   SpMat A(static_cast<int>(n), static_cast<int>(n));
   A.resizeNonZeros(static_cast<Eigen::Index>(pattern.inner.size()));
   std::copy(pattern.outer.begin(), pattern.outer.end(), A.outerIndexPtr());
@@ -77,7 +77,7 @@ ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pl, co
       double diagonal = P.m_th[i] * C[i], rhs = P.m_th[i] * (C[i] * P.T[i] - (P.e[i] - e_old[i]));
       int k = row + 1;
       for (auto p = pl.start[i]; p < pl.start[i] + pl.count[i]; ++p, ++k) {
-        const std::size_t j = pl.j[p];
+        const std::size_t j = pl.j(i, p);
         const Pair<D> q{i, j, 0.0, 0.0, Vec<D>::Zero(), Vec<D>::Zero(), Vec<D>::Zero()};  // conductance reads i, j only
         const double G = dt * (geometry[p] * HeatConduction<D, Interface>::conductance(P, lambda, q));
         diagonal += G;

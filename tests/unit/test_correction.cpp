@@ -25,7 +25,7 @@ Vec<2> linear_gradient(const Solver<2>& s, std::size_t i, const Vec<2>& a) {
   const auto& pl = s.pairs();
   Vec<2> g = Vec<2>::Zero();
   for (auto k = pl.start[i]; k < pl.start[i] + pl.count[i]; ++k) {
-    const auto j = pl.j[k];
+    const auto j = pl.j(i, k);
     g += P.V(j) * a.dot(P.x[j] - P.x[i]) * (s.aux().L[i] * pl.gradW(pl.xij(P.x, i, k), k));
   }
   return g;

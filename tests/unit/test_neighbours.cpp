@@ -33,7 +33,8 @@ template <int D> void check_against_brute_force(std::size_t n, double size, doub
   search.refresh(x, kernel, pl);
   std::size_t total = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    std::set<std::uint32_t> fast(pl.j.begin() + pl.start[i], pl.j.begin() + pl.start[i] + pl.count[i]);
+    std::set<std::uint32_t> fast;
+    for (auto k = pl.start[i]; k < pl.start[i] + pl.count[i]; ++k) fast.insert(pl.j(i, k));
     std::set<std::uint32_t> brute;
     for (std::size_t j = 0; j < n; ++j)
       if (j != i && (x[i] - x[j]).norm() < radius) brute.insert(static_cast<std::uint32_t>(j));
@@ -90,9 +91,9 @@ TEST_CASE("pair lists among fixed particles, kept between refreshes, equal a ful
   std::size_t compared = 0, moved_pairs = 0;
   for (std::size_t i = 0; i < x.size(); ++i)
     for (auto k = full.start[i]; k < full.start[i] + full.count[i]; ++k, ++compared) {
-      REQUIRE(kept.j[k] == full.j[k]);
+      REQUIRE(kept.j(i, k) == full.j(i, k));
       REQUIRE(kept.dW[k] == full.dW[k]);
-      moved_pairs += !fixed[i] || !fixed[full.j[k]];
+      moved_pairs += !fixed[i] || !fixed[full.j(i, k)];
     }
   CHECK(compared > 10 * x.size());
   CHECK(moved_pairs > compared / 4);  // the moving half changed pairs the kept lists must not hide
@@ -103,6 +104,6 @@ TEST_CASE("pair lists among fixed particles, kept between refreshes, equal a ful
   REQUIRE(kept.count == fresh.count);
   bool same = true;  // the used slots only: the tail of each candidate range is left as it was
   for (std::size_t i = 0; i < x.size(); ++i)
-    for (auto k = fresh.start[i]; k < fresh.start[i] + fresh.count[i]; ++k) same = same && kept.j[k] == fresh.j[k] && kept.dW[k] == fresh.dW[k];
+    for (auto k = fresh.start[i]; k < fresh.start[i] + fresh.count[i]; ++k) same = same && kept.j(i, k) == fresh.j(i, k) && kept.dW[k] == fresh.dW[k];
   CHECK(same);
 }
