@@ -101,7 +101,11 @@ private:
   // Wall particles never move (ice may melt back on an undone step, so only walls count)
   void mark_walls_fixed() {
     std::vector<std::uint8_t> fixed(P_.size());
-    for (std::size_t i = 0; i < P_.size(); ++i) fixed[i] = P_.kind[i] == Kind::wall;
+    walls_all_held_ = true;
+    for (std::size_t i = 0; i < P_.size(); ++i) {
+      fixed[i] = P_.kind[i] == Kind::wall;
+      if (fixed[i] && !P_.T_held[i]) walls_all_held_ = false;
+    }
     search_.set_fixed(std::move(fixed));
   }
   void advance(double dt, bool flow);
@@ -119,6 +123,7 @@ private:
   double W0_;
   double lambda_ice_;
   NeighbourSearch<D> search_;
+  bool walls_all_held_ = false;  // every wall particle temperature-held (an isothermal wall)
   PairList<D> pairs_;
   AuxFields<D> aux_;
   Rates<D> rates_;
@@ -227,15 +232,16 @@ template <int D> void Solver<D>::solid_sweep() {
     if (!is_solid(P_.kind[i])) return;
     typename WallPressure<D>::Sum s;
     double cover = 0.0;
-    for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) {
-      WallPressure<D>{}(c, q, s);
-      if (P_.kind[q.j] != Kind::wall) cover += c.V(q.j) * q.W;
-    });
+    if (!search_.still(i))  // else only walls around: both sums stay empty
+      for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) {
+        WallPressure<D>{}(c, q, s);
+        if (P_.kind[q.j] != Kind::wall) cover += c.V(q.j) * q.W;
+      });
     p[i] = WallPressure<D>::pressure(s);
     colour[i] = P_.kind[i] == Kind::ice || S_.options.wetting == WettingModel::contact_angle_normal ? 1.0 : wet.colour(cover);
   });
   const auto& k = S_.constants;
-  for_each_particle(P_.size(), [&](std::size_t i) {
+  for_each_particle_light(P_.size(), [&](std::size_t i) {
     if (!is_solid(P_.kind[i])) return;
     P_.p[i] = p[i];
     P_.rho[i] = k.rho0 + p[i] / (k.c0 * k.c0);
@@ -250,6 +256,9 @@ template <int D> void Solver<D>::colour_sweep() {
   const KernelCorrection<D> correction{S_.options.min_correction_eigenvalue};
   const bool correct = S_.options.kernel_correction, colour = S_.constants.sigma > 0.0;
   for_each_particle(P_.size(), [&](std::size_t i) {
+    // a wall with only walls around: no liquid particle reads its cbar or wall normal (nor does the
+    // observer), so they are left as they were
+    if (search_.still(i)) return;
     Mat<D> B = Mat<D>::Zero();
     double cbar = colour ? SmoothedColour<D>{}.self(c, i) : 0.0, wall_cover = 0.0;
     Vec<D> wall_grad = Vec<D>::Zero();
@@ -325,8 +334,9 @@ template <int D> template <class Interface, bool surface, bool viscous, bool str
       // between two temperature-held particles nothing evolves, and their fluxes cancel in the heat
       // booked to held particles: most of an isothermal wall has no other pairs
       const bool held = P_.T_held[i];
-      for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) { conduction(c, q, s); },
-                    [&](std::size_t j) { return held && P_.T_held[j]; });
+      if (!(held && walls_all_held_ && search_.still(i)))  // else only held walls around: no pair counts
+        for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) { conduction(c, q, s); },
+                      [&](std::size_t j) { return held && P_.T_held[j]; });
     }
     rates_.drho[i] = s.drho;
     rates_.dv[i] = s.dv;

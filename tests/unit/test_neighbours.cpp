@@ -77,6 +77,15 @@ TEST_CASE("pair lists among fixed particles, kept between refreshes, equal a ful
   NeighbourSearch<2> search(0.05, 0.01);
   search.set_fixed(fixed);
   search.build(x);
+  std::size_t still = 0;  // still(i): i and every candidate fixed, which the solver's sweeps rely on
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    bool all_fixed = fixed[i] != 0;
+    search.for_each_candidate(i, [&](std::uint32_t j) { all_fixed = all_fixed && fixed[j]; });
+    REQUIRE(search.still(i) == all_fixed);
+    still += all_fixed;
+  }
+  CHECK(still > x.size() / 4);
+  CHECK(still < x.size() / 2);  // the fixed half's top rows see moving ones
   const Gaussian<2> kernel{0.05 / 3.0};
   PairList<2> kept;
   search.refresh(x, kernel, kept);
