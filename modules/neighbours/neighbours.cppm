@@ -243,10 +243,12 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
   const auto& order = grid.order;
   auto coord = [&](const Vec<D>& xi, int a) { return grid.coord(xi, a, period_); };
   auto linear = [&](const std::array<long, D>& c) { return grid.linear(c); };
-  auto visit = [&](std::size_t i, auto&& f) {
+  // f(jj, s) for every particle jj in the cells around i, s counting them from 0
+  auto scan = [&](std::size_t i, auto&& f) {
     std::array<long, D> c0;
     for (int a = 0; a < D; ++a) c0[a] = coord(x[i], a);
     std::array<long, D> d; d.fill(-1);
+    std::uint32_t s = 0;
     while (true) {
       std::array<long, D> c;
       bool inside = true;
@@ -257,21 +259,29 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
       }
       if (inside) {
         const long id = linear(c);
-        for (std::uint32_t k = cell_start[id]; k < cell_start[id + 1]; ++k) {
-          const std::uint32_t jj = order[k];
-          if (jj != i && separation(x[i], x[jj]).squaredNorm() < reach2) f(jj);
-        }
+        for (std::uint32_t k = cell_start[id]; k < cell_start[id + 1]; ++k) f(order[k], s++);
       }
       int a = 0;
       while (a < D && ++d[a] == 2) d[a++] = -1;
       if (a == D) break;
     }
   };
+  auto within_reach = [&](std::size_t i, std::uint32_t jj) { return jj != i && separation(x[i], x[jj]).squaredNorm() < reach2; };
+  // The counting pass keeps one bit a scanned particle (within reach or not) so that the filling pass
+  // reads it instead of computing the distance again: 2-D scans about 160 particles, 3-D about 2000,
+  // whose first 512 keep their bit.
+  constexpr std::uint32_t words = D == 2 ? 4 : 8, kept_bits = 64 * words;
+  std::vector<std::uint64_t> within(n * words, 0);
   start_.assign(n + 1, 0);
 #pragma omp parallel for schedule(static, 64)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t count = 0;
-    visit(i, [&](std::uint32_t) { ++count; });
+    std::uint64_t* bits = within.data() + i * words;
+    scan(i, [&](std::uint32_t jj, std::uint32_t s) {
+      const bool in = within_reach(i, jj);
+      count += in;
+      if (s < kept_bits) bits[s / 64] |= std::uint64_t{in} << (s % 64);
+    });
     start_[i + 1] = count;
   }
   constexpr std::uint32_t most_candidates = std::numeric_limits<std::uint16_t>::max() + 1;  // PairList::slot
@@ -285,7 +295,10 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
 #pragma omp parallel for schedule(static, 64)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t k = start_[i];
-    visit(i, [&](std::uint32_t jj) { cand_[k++] = jj; });
+    const std::uint64_t* bits = within.data() + i * words;
+    scan(i, [&](std::uint32_t jj, std::uint32_t s) {
+      if (s < kept_bits ? (bits[s / 64] >> (s % 64)) & 1 : within_reach(i, jj)) cand_[k++] = jj;
+    });
   }
   still_.assign(fixed_.size() == n ? n : 0, 0);
 #pragma omp parallel for schedule(static, 64)

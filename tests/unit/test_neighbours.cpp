@@ -54,6 +54,13 @@ TEST_CASE("neighbour search equals an N^2 brute force on random clouds in 3-D", 
   check_against_brute_force<3>(1500, 1.0, 0.12);
 }
 
+// About 1000 (2-D) and 800 (3-D) particles in the cells around each: past the bits the build keeps
+// (256 and 512 scanned particles), the rest of the scan computes its distances again.
+TEST_CASE("neighbour search equals a brute force where the cells hold more than the build's bits", "[neighbours]") {
+  check_against_brute_force<2>(3000, 1.0, 0.2);
+  check_against_brute_force<3>(2000, 1.0, 0.25);
+}
+
 TEST_CASE("the candidate lists are rebuilt only after a displacement of half the skin", "[neighbours]") {
   auto x = cloud<2>(200, 1.0, 0.1, 7u);
   NeighbourSearch<2> search(0.1, 0.02);
