@@ -45,9 +45,8 @@ template <int D> struct PairList {
   Vec<D> period = Vec<D>::Zero();
   std::size_t filled_at_build = 0;  // NeighbourSearch::builds() when every list was last written (0: never)
   double support = 0.0;             // the kernel's, with W_per_dW naming the kernel the lists hold
-  // j of slot k, with b = start[i] (the sweeps hold it already)
-  std::uint32_t j_at(std::uint32_t b, std::size_t k) const { return candidates[b + slot[k]]; }
-  std::uint32_t j(std::size_t i, std::size_t k) const { return j_at(start[i], k); }
+  // the neighbour j of pair k of particle i
+  std::uint32_t j(std::size_t i, std::size_t k) const { return candidates[start[i] + slot[k]]; }
   double kernel(std::size_t k) const { return W_per_dW != 0.0 ? W_per_dW * static_cast<double>(dW[k]) : static_cast<double>(W[k]); }
   // x_i - x_j for slot k of particle i, from the positions the list was refreshed with
   Vec<D> xij(const std::vector<Vec<D>>& x, std::size_t i, std::size_t k) const { return minimum_image<D>(x[i] - x[j(i, k)], period); }
