@@ -101,11 +101,7 @@ private:
   // Wall particles never move (ice may melt back on an undone step, so only walls count)
   void mark_walls_fixed() {
     std::vector<std::uint8_t> fixed(P_.size());
-    walls_all_held_ = true;
-    for (std::size_t i = 0; i < P_.size(); ++i) {
-      fixed[i] = P_.kind[i] == Kind::wall;
-      if (fixed[i] && !P_.T_held[i]) walls_all_held_ = false;
-    }
+    for (std::size_t i = 0; i < P_.size(); ++i) fixed[i] = P_.kind[i] == Kind::wall;
     search_.set_fixed(std::move(fixed));
   }
   void advance(double dt, bool flow);
@@ -123,7 +119,6 @@ private:
   double W0_;
   double lambda_ice_;
   NeighbourSearch<D> search_;
-  bool walls_all_held_ = false;  // every wall particle temperature-held (an isothermal wall)
   PairList<D> pairs_;
   AuxFields<D> aux_;
   Rates<D> rates_;
@@ -334,9 +329,8 @@ template <int D> template <class Interface, bool surface, bool viscous, bool str
       // between two temperature-held particles nothing evolves, and their fluxes cancel in the heat
       // booked to held particles: most of an isothermal wall has no other pairs
       const bool held = P_.T_held[i];
-      if (!(held && walls_all_held_ && search_.still(i)))  // else only held walls around: no pair counts
-        for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) { conduction(c, q, s); },
-                      [&](std::size_t j) { return held && P_.T_held[j]; });
+      for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) { conduction(c, q, s); },
+                    [&](std::size_t j) { return held && P_.T_held[j]; });
     }
     rates_.drho[i] = s.drho;
     rates_.dv[i] = s.dv;
