@@ -85,8 +85,9 @@ template <int D> struct ArtificialViscosity {
   double alpha;
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& P = c.P;
-    const double vx = (P.v[q.i] - P.v[q.j]).dot(q.xij);
-    if (vx >= 0.0) return;
+    // min(., 0) instead of a branch: in a moving liquid half the pairs approach, in no order a
+    // predictor can follow; a receding pair adds (-)0, which leaves the sum as it was bit for bit
+    const double vx = std::min((P.v[q.i] - P.v[q.j]).dot(q.xij), 0.0);
     const double h = c.k.h;
     const double phi = h * vx * softened_inverse_r2(q, h);
     const double Pi = -alpha * c.k.c0 * phi * inverse_mean_density(c, q);
