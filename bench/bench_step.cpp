@@ -5,7 +5,9 @@
 // peer_matched: Wendland C2, h = sqrt(2) dx, alpha = 0.02, delta = 0.1, no correction, no surface tension,
 // no laminar viscosity, no heat, its sound speed 20 sqrt(g H) = 88.6 m/s) stepped by its Verlet (one
 // evaluation a step, CFL 0.2) or by the paper's predictor-corrector. rime keeps its own linear equation
-// of state and Adami wall pressure with the repulsive force (the peer: Tait, dynamic boundary particles).
+// of state and Adami wall pressure with the repulsive force (the peer: Tait, dynamic boundary particles);
+// like the peer it has no velocity correction (beta = 0) and evaluates the kernel where a sweep visits a
+// pair, with no pair cache (ModelOptions::pair_cache).
 // Counters: particle-steps and particle force evaluations per second.
 #include <benchmark/benchmark.h>
 #include <chrono>

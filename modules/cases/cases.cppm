@@ -151,6 +151,8 @@ inline Case<2> dam_break_case(const DamBreak& d) {
     c.model.alpha_pi = 0.02;
     c.model.kernel_correction = false;
     c.model.integrator = Integrator::verlet;
+    c.model.pair_cache = false;  // one sweep over the liquid a step, as DualSPHysics computes its pairs
+    c.model.beta_xsph = 0.0;     // DualSPHysics moves particles with their own velocity
     c.model.dt_coefficients.cfl = c.model.dt_coefficients.force = 0.2;
     c.materials[0].mu = 0.0;
   }

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: MIT
 // rime.fluid:state: what a sweep reads (Context, Pair) and the per-particle auxiliary fields.
 module;
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <utility>
 #include <vector>
 export module rime.fluid:state;
 export import rime.particles;
 export import rime.neighbours;
+import rime.kernel;
 
 export namespace rime {
 
@@ -107,8 +110,39 @@ template <int D, class F, class Skip>
     f(Pair<D>{i, j, xij.norm(), pl.kernel(k), xij, gradW, aux.L[i] * gradW});
   }
 }
-template <int D, class F>
-[[gnu::always_inline]] inline void for_each_pair(const PairList<D>& pl, const std::vector<Vec<D>>& x, const AuxFields<D>& aux, std::size_t i, F&& f) {
+
+// The pairs read straight from the candidate lists as a sweep reaches them (ModelOptions::pair_cache
+// false): the kernel is evaluated, in double precision, by every sweep that visits a pair, and nothing
+// is stored. Cheaper than a refreshed PairList where one sweep a force evaluation visits nearly every
+// pair (DualSPHysics' dam break: Verlet, no kernel correction, no surface tension), dearer where four do.
+// Both directions of a pair compute the same |x_ij|^2, so the same W and dW: sums stay antisymmetric.
+template <int D, class K> struct CandidatePairs {
+  std::span<const std::uint32_t> start, candidates;  // views of a NeighbourSearch, valid until its next build
+  K kernel;
+  double support2;
+  Vec<D> period;
+  CandidatePairs(const NeighbourSearch<D>& search, const K& k)
+      : start(search.starts()), candidates(search.candidates()), kernel(k), support2(k.support() * k.support()), period(search.period()) {}
+};
+
+template <int D, class K, class F, class Skip>
+[[gnu::always_inline]] inline void for_each_pair(const CandidatePairs<D, K>& pl, const std::vector<Vec<D>>& x, const AuxFields<D>& aux, std::size_t i, F&& f,
+                                                 Skip&& skip) {
+  const std::uint32_t* candidates = pl.candidates.data();
+  const Vec<D> xi = x[i];
+  for (std::uint32_t c = pl.start[i], e = pl.start[i + 1]; c < e; ++c) {
+    const std::size_t j = candidates[c];
+    const Vec<D> xij = minimum_image<D>(xi - x[j], pl.period);
+    const double r2 = xij.squaredNorm();
+    if (!(r2 < pl.support2) || skip(j)) continue;  // also for NaN
+    const KernelValues w = pl.kernel.values(r2);
+    const Vec<D> gradW = xij * w.dW;
+    f(Pair<D>{i, j, std::sqrt(r2), w.W, xij, gradW, aux.L[i] * gradW});
+  }
+}
+
+template <class Pairs, int D, class F>
+[[gnu::always_inline]] inline void for_each_pair(const Pairs& pl, const std::vector<Vec<D>>& x, const AuxFields<D>& aux, std::size_t i, F&& f) {
   for_each_pair(pl, x, aux, i, std::forward<F>(f), [](std::size_t) { return false; });
 }
 

@@ -55,6 +55,12 @@ struct ModelOptions {
   // crosses 0.05 h in one step); 0.2 / 0.25 / 0.3 cut the builds in the first 3000 steps from 1978 to
   // 1025 / 804 / 695 and the flow step by about 6 %.
   double neighbour_skin = 0.25;
+  // true: the pairs (slot, W, grad W) are refreshed once a force evaluation and every sweep reads them;
+  // false: each sweep evaluates the kernel from the candidate lists (CandidatePairs), 10 B less a
+  // candidate. The cache pays where several sweeps visit the liquid's pairs (the paper's scheme: four,
+  // twice a step); where one does (the DualSPHysics-matched dam break, 44k particles) both take the
+  // same time and the run without it needs 40 % less memory.
+  bool pair_cache = true;
 };
 
 // Wall time spent in each part of the steps so far, s: the performance summary at the end of a run.

@@ -75,7 +75,11 @@ public:
   const TimeStepBounds& bounds() const { return bounds_; }
   const SolverSetup<D>& setup() const { return S_; }
   const NeighbourSearch<D>& neighbours() const { return search_; }
-  const PairList<D>& pairs() const { return pairs_; }
+  // The pair cache for the current positions (refreshed here if the flow sweeps ran without it)
+  const PairList<D>& pairs() const {
+    if (!pairs_current_) refresh_pairs();
+    return pairs_;
+  }
   double lambda_ice() const { return lambda_ice_; }
   // Heat that has flowed into temperature-held particles (isothermal walls), J (per metre in 2-D).
   double heat_to_held() const { return heat_to_held_; }
@@ -88,10 +92,15 @@ public:
 
 private:
   Context<D> context() const { return {P_, aux_, S_.constants, W0_, inv_rho_}; }
-  void solid_sweep();
-  void colour_sweep();
-  void normal_sweep();
-  template <class Interface, bool surface, bool viscous, bool stress> void rates_sweep(bool flow);
+  template <class Pairs> void sweeps(const Pairs& pairs, bool flow);
+  template <class Pairs> void solid_sweep(const Pairs& pairs);
+  template <class Pairs> void colour_sweep(const Pairs& pairs);
+  template <class Pairs> void normal_sweep(const Pairs& pairs);
+  template <class Interface, bool surface, bool viscous, bool stress, bool xsph, class Pairs> void rates_sweep(const Pairs& pairs, bool flow);
+  void refresh_pairs() const {
+    std::visit([&](const auto& kern) { search_.refresh(P_.x, kern, pairs_); }, kernel_);
+    pairs_current_ = true;
+  }
   void thermo_update() {
     const Stopwatch watch(times_.update);
     if (S_.options.heat) update_thermodynamic_state(P_, S_.materials, aux_.lambda, lambda_ice_);
@@ -119,7 +128,8 @@ private:
   double W0_;
   double lambda_ice_;
   NeighbourSearch<D> search_;
-  PairList<D> pairs_;
+  mutable PairList<D> pairs_;
+  mutable bool pairs_current_ = false;  // pairs_ holds the pairs of the current positions
   AuxFields<D> aux_;
   Rates<D> rates_;
   TimeStepBounds bounds_;
@@ -181,7 +191,7 @@ Solver<D>::Solver(SolverSetup<D> setup, const SolverState<D>& st)
   for (auto m : P_.material) require(m < S_.materials.size(), "particle material index", m, "< number of materials");
   mark_walls_fixed();
   search_.build(st.neighbour_reference);  // the same candidate lists, so the same pair order
-  std::visit([&](const auto& kern) { search_.refresh(P_.x, kern, pairs_); }, kernel_);
+  refresh_pairs();
 }
 
 template <int D> void Solver<D>::evaluate(bool flow) {
@@ -191,18 +201,27 @@ template <int D> void Solver<D>::evaluate(bool flow) {
     if (P_.kind[i] == Kind::fluid) P_.p[i] = equation_of_state(P_.rho[i], k.rho0, k.c0);
     inv_rho_[i] = 1.0 / P_.rho[i];
   });
+  const bool cached = S_.options.pair_cache || !flow;
   if (flow || !pairs_fresh_) {  // in the heat stage nothing moves: the pair cache stays valid
     const Stopwatch watch(times_.neighbours);
     search_.update(P_.x);
-    std::visit([&](const auto& kern) { search_.refresh(P_.x, kern, pairs_); }, kernel_);
+    if (cached) refresh_pairs();
+    else pairs_current_ = false;
     pairs_fresh_ = !flow;
     heat_pattern_.clear();
   }
+  if (cached) sweeps(pairs_, flow);
+  else std::visit([&](const auto& kern) { sweeps(CandidatePairs<D, std::decay_t<decltype(kern)>>(search_, kern), flow); }, kernel_);
+}
+
+// The sweeps of one evaluation, in order, over the cached pairs or straight from the candidates.
+template <int D> template <class Pairs> void Solver<D>::sweeps(const Pairs& pairs, bool flow) {
+  const auto& k = S_.constants;
   if (flow) {
-    { const Stopwatch watch(times_.wall_sweep); solid_sweep(); }
+    { const Stopwatch watch(times_.wall_sweep); solid_sweep(pairs); }
     // the correction matrices, smoothed colour and wall normals serve kernel correction and surface tension only
-    if (S_.options.kernel_correction || k.sigma > 0.0) { const Stopwatch watch(times_.colour_sweep); colour_sweep(); }
-    if (k.sigma > 0.0) { const Stopwatch watch(times_.normal_sweep); normal_sweep(); }
+    if (S_.options.kernel_correction || k.sigma > 0.0) { const Stopwatch watch(times_.colour_sweep); colour_sweep(pairs); }
+    if (k.sigma > 0.0) { const Stopwatch watch(times_.normal_sweep); normal_sweep(pairs); }
   }
   const Stopwatch watch(times_.rates_sweep);
   // the terms are chosen here, once, not by branches in the pair loop
@@ -210,16 +229,18 @@ template <int D> void Solver<D>::evaluate(bool flow) {
   with(S_.options.interface == InterfaceConductance::harmonic, [&](auto harmonic) {
     with(k.sigma > 0.0, [&](auto surface) {
       with(k.mu > 0.0, [&](auto viscous) {
-        using Interface = std::conditional_t<harmonic, HarmonicInterface, ArithmeticInterface>;
-        if (S_.options.artificial_stress > 0.0) rates_sweep<Interface, surface, viscous, true>(flow);
-        else rates_sweep<Interface, surface, viscous, false>(flow);
+        with(S_.options.beta_xsph != 0.0, [&](auto xsph) {
+          using Interface = std::conditional_t<harmonic, HarmonicInterface, ArithmeticInterface>;
+          if (S_.options.artificial_stress > 0.0) rates_sweep<Interface, surface, viscous, true, xsph>(pairs, flow);
+          else rates_sweep<Interface, surface, viscous, false, xsph>(pairs, flow);
+        });
       });
     });
   });
 }
 
 // Sweep 1, wall and ice particles: Adami pressure and (with surface tension) the wetting colour.
-template <int D> void Solver<D>::solid_sweep() {
+template <int D> template <class Pairs> void Solver<D>::solid_sweep(const Pairs& pairs) {
   const auto c = context();
   const WallWetting<D> wet{wetting_threshold(S_.contact_angle_deg)};
   std::vector<double> p(P_.size()), colour(P_.size());
@@ -228,7 +249,7 @@ template <int D> void Solver<D>::solid_sweep() {
     typename WallPressure<D>::Sum s;
     double cover = 0.0;
     if (!search_.still(i))  // else only walls around: both sums stay empty
-      for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) {
+      for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) {
         WallPressure<D>{}(c, q, s);
         if (P_.kind[q.j] != Kind::wall) cover += c.V(q.j) * q.W;
       });
@@ -246,7 +267,7 @@ template <int D> void Solver<D>::solid_sweep() {
 }
 
 // Sweep 2: kernel correction matrices (eq. 11) of liquid particles and the smoothed colour (eq. 19).
-template <int D> void Solver<D>::colour_sweep() {
+template <int D> template <class Pairs> void Solver<D>::colour_sweep(const Pairs& pairs) {
   const auto c = context();
   const KernelCorrection<D> correction{S_.options.min_correction_eigenvalue};
   const bool correct = S_.options.kernel_correction, colour = S_.constants.sigma > 0.0;
@@ -257,7 +278,7 @@ template <int D> void Solver<D>::colour_sweep() {
     Mat<D> B = Mat<D>::Zero();
     double cbar = colour ? SmoothedColour<D>{}.self(c, i) : 0.0, wall_cover = 0.0;
     Vec<D> wall_grad = Vec<D>::Zero();
-    for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) {
+    for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) {
       // element by element: Eigen's outer product went through a stack copy of the pair and stalled
       const double Vj = c.V(q.j);
       for (int a = 0; a < D; ++a)
@@ -274,7 +295,7 @@ template <int D> void Solver<D>::colour_sweep() {
 }
 
 // Sweep 3, liquid particles: colour gradient and unit normal (eq. 20-21).
-template <int D> void Solver<D>::normal_sweep() {
+template <int D> template <class Pairs> void Solver<D>::normal_sweep(const Pairs& pairs) {
   const auto c = context();
   const double h = S_.constants.h;
   const bool turn = S_.options.wetting == WettingModel::contact_angle_normal;
@@ -282,7 +303,7 @@ template <int D> void Solver<D>::normal_sweep() {
   for_each_particle(P_.size(), [&](std::size_t i) {
     Vec<D> n = Vec<D>::Zero();
     if (P_.kind[i] == Kind::fluid)
-      for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) { n += ColourGradient<D>{}(c, q); });
+      for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { n += ColourGradient<D>{}(c, q); });
     Vec<D> nhat = ColourGradient<D>::unit(n, h, S_.options.normal_threshold);
     if (turn && !nhat.isZero() && !aux_.wall_normal[i].isZero()) {
       nhat = contact(nhat, aux_.wall_normal[i]);
@@ -294,8 +315,8 @@ template <int D> void Solver<D>::normal_sweep() {
 }
 
 // Sweep 4: the rates of density, velocity and enthalpy (eq. 12-17, 22-28, 6/14).
-// Laminar viscosity only where mu > 0, surface tension only where sigma > 0.
-template <int D> template <class Interface, bool surface, bool viscous, bool stress> void Solver<D>::rates_sweep(bool flow) {
+// Laminar viscosity only where mu > 0, surface tension only where sigma > 0, eq. 34 only where beta != 0.
+template <int D> template <class Interface, bool surface, bool viscous, bool stress, bool xsph, class Pairs> void Solver<D>::rates_sweep(const Pairs& pairs, bool flow) {
   const auto c = context();
   const auto& o = S_.options;
   const auto optional = [](auto on, auto term) {
@@ -307,7 +328,7 @@ template <int D> template <class Interface, bool surface, bool viscous, bool str
       optional(std::bool_constant<viscous>{}, LaminarViscosity<D>{}),
       optional(std::bool_constant<stress>{}, ArtificialStress<D>{o.artificial_stress, 1.0 / std::visit([&](const auto& k) { return k.W(S_.constants.dx); }, kernel_)}),
       std::make_tuple(WallRepulsion<D>{}),
-      optional(std::bool_constant<surface>{}, SurfaceTension<D>{}), std::make_tuple(VelocityCorrection<D>{o.beta_xsph}));
+      optional(std::bool_constant<surface>{}, SurfaceTension<D>{}), optional(std::bool_constant<xsph>{}, VelocityCorrection<D>{o.beta_xsph}));
   const HeatConduction<D, Interface> conduction{};
   const WorkTerms<D> work{};
   const bool heat = o.heat, work_on = o.heat && o.work_terms;
@@ -316,7 +337,7 @@ template <int D> template <class Interface, bool surface, bool viscous, bool str
     const bool liquid = P_.kind[i] == Kind::fluid;
     const bool conducts = heat;  // held particles too: their rate books the heat they take in
     if (flow && liquid) {
-      for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) __attribute__((always_inline)) {
+      for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) __attribute__((always_inline)) {
         [&]<std::size_t... t>(std::index_sequence<t...>) __attribute__((always_inline)) {
           (std::get<t>(flow_terms)(c, q, s), ...);
         }(std::make_index_sequence<std::tuple_size_v<decltype(flow_terms)>>{});
@@ -329,7 +350,7 @@ template <int D> template <class Interface, bool surface, bool viscous, bool str
       // between two temperature-held particles nothing evolves, and their fluxes cancel in the heat
       // booked to held particles: most of an isothermal wall has no other pairs
       const bool held = P_.T_held[i];
-      for_each_pair(pairs_, P_.x, aux_, i, [&](const Pair<D>& q) { conduction(c, q, s); },
+      for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { conduction(c, q, s); },
                     [&](std::size_t j) { return held && P_.T_held[j]; });
     }
     rates_.drho[i] = s.drho;
@@ -383,6 +404,7 @@ template <int D> void Solver<D>::reorder_by_cell() {
   if (!v_previous_.empty()) { rime::permute(v_previous_, order); rime::permute(rho_previous_, order); }
   mark_walls_fixed();
   search_.build(P_.x);
+  pairs_current_ = false;
   next_reorder_ = n_ + S_.options.reorder_every;
 }
 

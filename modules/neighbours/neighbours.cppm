@@ -132,6 +132,10 @@ public:
   // i and all its candidates fixed (set_fixed) at the last build: its pairs are all among fixed particles
   bool still(std::size_t i) const { return i < still_.size() && still_[i]; }
 
+  // The candidate lists in CSR layout: those of i are candidates()[starts()[i] .. starts()[i + 1]).
+  std::span<const std::uint32_t> starts() const { return start_; }
+  std::span<const std::uint32_t> candidates() const { return cand_; }
+
   // Candidate neighbours of i (within radius + skin at the last build).
   template <class F> void for_each_candidate(std::size_t i, F&& f) const {
     for (std::uint32_t c = start_[i]; c < start_[i + 1]; ++c) f(cand_[c]);

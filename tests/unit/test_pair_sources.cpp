@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: MIT
+// The sweeps read their pairs from the refreshed cache (single-precision W and grad W) or straight
+// from the candidate lists (ModelOptions::pair_cache = false, the kernel in double precision): the
+// same pairs, the same rates to the cache's rounding.
+#include <catch2/catch_test_macros.hpp>
+#include <algorithm>
+#include <cmath>
+#include <omp.h>
+#include <utility>
+#include <vector>
+import rime;
+
+using namespace rime;
+
+namespace {
+Case<2> with_cache(Case<2> c, bool cache) {
+  c.model.pair_cache = cache;
+  return c;
+}
+
+// max_i |a_i - b_i| / max_i |a_i| over the fluid particles' velocity and density rates
+struct RateGap { double dv, drho; };
+RateGap rate_gap(const Solver<2>& a, const Solver<2>& b) {
+  double dv = 0.0, dv_max = 0.0, drho = 0.0, drho_max = 0.0;
+  for (std::size_t i = 0; i < a.particles().size(); ++i) {
+    if (a.particles().kind[i] != Kind::fluid) continue;
+    dv = std::max(dv, (a.rates().dv[i] - b.rates().dv[i]).norm());
+    dv_max = std::max(dv_max, a.rates().dv[i].norm());
+    drho = std::max(drho, std::abs(a.rates().drho[i] - b.rates().drho[i]));
+    drho_max = std::max(drho_max, std::abs(a.rates().drho[i]));
+  }
+  return {dv / dv_max, drho / drho_max};
+}
+
+void check_same_rates(const Case<2>& c, int steps) {
+  Solver<2> direct(make_setup(with_cache(c, false)));
+  for (int k = 0; k < steps; ++k) direct.step();
+  // a cached solver set up at the direct one's state: only the pair source differs
+  SolverSetup<2> setup = make_setup(with_cache(c, true));
+  setup.particles = direct.particles();
+  const Solver<2> cached(std::move(setup));
+  direct.evaluate(true);
+  const RateGap gap = rate_gap(cached, direct);
+  INFO("relative gap in dv " << gap.dv << ", in drho " << gap.drho);
+  CHECK(gap.dv < 1e-6);  // float W and grad W: measured 6e-8 (Wendland) and 3e-8 (Gaussian)
+  CHECK(gap.drho < 1e-6);  // measured 5e-8 and 9e-8
+  CHECK(gap.dv > 0.0);  // two computations, not one read twice
+}
+}  // namespace
+
+TEST_CASE("sweeps straight from the candidates give the cached sweeps' rates (Wendland, Verlet, no correction)", "[unit][neighbours]") {
+  check_same_rates(dam_break_case({.a = 0.1, .dx = 0.01, .peer_matched = true}), 40);
+}
+
+TEST_CASE("sweeps straight from the candidates give the cached sweeps' rates (the paper's four sweeps)", "[unit][neighbours]") {
+  DropletImpact d = hu_case(2.0, 6);
+  d.heat = false;
+  check_same_rates(droplet_on_wall<2>(d), 40);
+}
+
+TEST_CASE("without the cache, pairs() still gives the pairs of the current positions", "[unit][neighbours]") {
+  Solver<2> s(make_setup(dam_break_case({.a = 0.1, .dx = 0.01, .peer_matched = true})));
+  for (int k = 0; k < 60; ++k) s.step();
+  const auto& P = s.particles();
+  const auto& pl = s.pairs();
+  REQUIRE(pl.count.size() == P.size());
+  const double support = pl.support;
+  std::size_t wrong = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    std::size_t brute = 0;
+    for (std::size_t j = 0; j < P.size(); ++j) brute += j != i && (P.x[i] - P.x[j]).squaredNorm() < support * support;
+    wrong += brute != pl.count[i];
+  }
+  CHECK(wrong == 0);
+}
+
+TEST_CASE("without the cache, one and two threads give bitwise identical fields", "[unit][determinism]") {
+  const auto run = [](int threads) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    Solver<2> s(make_setup(dam_break_case({.a = 0.1, .dx = 0.01, .peer_matched = true})));
+    for (int k = 0; k < 100; ++k) s.step();
+    omp_set_num_threads(before);
+    return std::make_pair(s.particles().x, s.particles().rho);
+  };
+  const bool same = run(1) == run(2);
+  CHECK(same);
+}
+
+TEST_CASE("with beta = 0 the particles move with their own velocity", "[unit][integrate]") {
+  Case<2> c = dam_break_case({.a = 0.1, .dx = 0.01});
+  c.model.beta_xsph = 0.0;
+  Solver<2> s(make_setup(c));
+  for (int k = 0; k < 20; ++k) s.step();
+  std::size_t moved_otherwise = 0;
+  for (std::size_t i = 0; i < s.particles().size(); ++i)
+    moved_otherwise += s.particles().kind[i] == Kind::fluid && s.rates().dx[i] != s.particles().v[i];
+  CHECK(moved_otherwise == 0);
+  c.model.beta_xsph = 0.05;
+  Solver<2> corrected(make_setup(c));
+  for (int k = 0; k < 20; ++k) corrected.step();
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < corrected.particles().size(); ++i)
+    differ += corrected.particles().kind[i] == Kind::fluid && corrected.rates().dx[i] != corrected.particles().v[i];
+  CHECK(differ > 0);
+}
