@@ -13,14 +13,14 @@ import rime;
 using namespace rime;
 
 namespace {
-Case<2> with_cache(Case<2> c, bool cache) {
+template <int D> Case<D> with_cache(Case<D> c, bool cache) {
   c.model.pair_cache = cache;
   return c;
 }
 
 // max_i |a_i - b_i| / max_i |a_i| over the fluid particles' velocity and density rates
 struct RateGap { double dv, drho; };
-RateGap rate_gap(const Solver<2>& a, const Solver<2>& b) {
+template <int D> RateGap rate_gap(const Solver<D>& a, const Solver<D>& b) {
   double dv = 0.0, dv_max = 0.0, drho = 0.0, drho_max = 0.0;
   for (std::size_t i = 0; i < a.particles().size(); ++i) {
     if (a.particles().kind[i] != Kind::fluid) continue;
@@ -32,13 +32,13 @@ RateGap rate_gap(const Solver<2>& a, const Solver<2>& b) {
   return {dv / dv_max, drho / drho_max};
 }
 
-void check_same_rates(const Case<2>& c, int steps) {
-  Solver<2> direct(make_setup(with_cache(c, false)));
+template <int D> void check_same_rates(const Case<D>& c, int steps) {
+  Solver<D> direct(make_setup(with_cache(c, false)));
   for (int k = 0; k < steps; ++k) direct.step();
   // a cached solver set up at the direct one's state: only the pair source differs
-  SolverSetup<2> setup = make_setup(with_cache(c, true));
+  SolverSetup<D> setup = make_setup(with_cache(c, true));
   setup.particles = direct.particles();
-  const Solver<2> cached(std::move(setup));
+  const Solver<D> cached(std::move(setup));
   direct.evaluate(true);
   const RateGap gap = rate_gap(cached, direct);
   INFO("relative gap in dv " << gap.dv << ", in drho " << gap.drho);
@@ -56,6 +56,13 @@ TEST_CASE("sweeps straight from the candidates give the cached sweeps' rates (th
   DropletImpact d = hu_case(2.0, 6);
   d.heat = false;
   check_same_rates(droplet_on_wall<2>(d), 40);
+}
+
+TEST_CASE("sweeps straight from the candidates give the cached sweeps' rates in 3-D", "[unit][neighbours]") {
+  DropletImpact d = hu_case(2.0, 4);
+  d.heat = false;
+  d.wall_width = 3.0;
+  check_same_rates(droplet_on_wall<3>(d), 20);
 }
 
 TEST_CASE("without the cache, pairs() still gives the pairs of the current positions", "[unit][neighbours]") {
@@ -103,4 +110,40 @@ TEST_CASE("with beta = 0 the particles move with their own velocity", "[unit][in
   for (std::size_t i = 0; i < corrected.particles().size(); ++i)
     differ += corrected.particles().kind[i] == Kind::fluid && corrected.rates().dx[i] != corrected.particles().v[i];
   CHECK(differ > 0);
+}
+
+// 3-D: the same solver, templated on the dimension, steps a droplet impact at R/dx = 4: the liquid keeps
+// its mass, stays finite and above the wall's top layer, and spreads.
+TEST_CASE("a 3-D droplet impact runs: mass kept, finite, spreading", "[unit][integrate]") {
+  DropletImpact d = hu_case(2.0, 4);
+  d.heat = false;
+  d.wall_width = 3.0;
+  const Case<3> c = droplet_on_wall<3>(d);
+  Solver<3> s(make_setup(c));
+  const auto& P = s.particles();
+  const auto extent = [&] {
+    double r = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] == Kind::fluid) r = std::max(r, std::hypot(P.x[i][0], P.x[i][1]));
+    return r;
+  };
+  const auto mass = [&] {
+    double m = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i) m += P.kind[i] == Kind::fluid ? P.m[i] : 0.0;
+    return m;
+  };
+  const double m0 = mass(), r0 = extent();
+  while (s.time() < 1.5 * d.radius / d.speed) s.step();
+  std::size_t bad = 0;
+  double lowest = 1.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    bad += !(P.x[i].allFinite() && P.v[i].allFinite() && std::isfinite(P.rho[i]));
+    lowest = std::min(lowest, P.x[i][2]);
+  }
+  INFO("steps " << s.steps() << ", extent " << r0 << " -> " << extent() << " m, lowest liquid " << lowest / c.dx << " dx");
+  CHECK(bad == 0);
+  CHECK(lowest > -0.5 * c.dx);  // above the wall's top layer, as the 2-D no-penetration case
+  CHECK(mass() == m0);
+  CHECK(extent() > 1.3 * r0);
 }
