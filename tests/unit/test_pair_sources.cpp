@@ -95,21 +95,18 @@ TEST_CASE("without the cache, one and two threads give bitwise identical fields"
 }
 
 TEST_CASE("with beta = 0 the particles move with their own velocity", "[unit][integrate]") {
-  Case<2> c = dam_break_case({.a = 0.1, .dx = 0.01});
-  c.model.beta_xsph = 0.0;
-  Solver<2> s(make_setup(c));
-  for (int k = 0; k < 20; ++k) s.step();
-  std::size_t moved_otherwise = 0;
-  for (std::size_t i = 0; i < s.particles().size(); ++i)
-    moved_otherwise += s.particles().kind[i] == Kind::fluid && s.rates().dx[i] != s.particles().v[i];
-  CHECK(moved_otherwise == 0);
-  c.model.beta_xsph = 0.05;
-  Solver<2> corrected(make_setup(c));
-  for (int k = 0; k < 20; ++k) corrected.step();
-  std::size_t differ = 0;
-  for (std::size_t i = 0; i < corrected.particles().size(); ++i)
-    differ += corrected.particles().kind[i] == Kind::fluid && corrected.rates().dx[i] != corrected.particles().v[i];
-  CHECK(differ > 0);
+  // liquid particles whose advection velocity differs from their velocity after 20 steps
+  const auto corrected = [](double beta) {
+    Case<2> c = dam_break_case({.a = 0.1, .dx = 0.01});
+    c.model.beta_xsph = beta;
+    Solver<2> s(make_setup(c));
+    for (int k = 0; k < 20; ++k) s.step();
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < s.particles().size(); ++i) n += s.particles().kind[i] == Kind::fluid && s.rates().dx[i] != s.particles().v[i];
+    return n;
+  };
+  CHECK(corrected(0.0) == 0);
+  CHECK(corrected(0.05) > 0);
 }
 
 // 3-D: the same solver, templated on the dimension, steps a droplet impact at R/dx = 4: the liquid keeps
