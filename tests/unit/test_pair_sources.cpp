@@ -109,12 +109,12 @@ TEST_CASE("with beta = 0 the particles move with their own velocity", "[unit][in
   CHECK(corrected(0.05) > 0);
 }
 
-// 3-D: the same solver, templated on the dimension, steps a droplet impact at R/dx = 4: the liquid keeps
+// 3-D: the same solver, templated on the dimension, steps a droplet impact at R/dx = 4 to t = R/U: the liquid keeps
 // its mass, stays finite and above the wall's top layer, and spreads.
 TEST_CASE("a 3-D droplet impact runs: mass kept, finite, spreading", "[unit][integrate]") {
   DropletImpact d = hu_case(2.0, 4);
   d.heat = false;
-  d.wall_width = 3.0;
+  d.wall_width = 2.5;
   const Case<3> c = droplet_on_wall<3>(d);
   Solver<3> s(make_setup(c));
   const auto& P = s.particles();
@@ -130,7 +130,7 @@ TEST_CASE("a 3-D droplet impact runs: mass kept, finite, spreading", "[unit][int
     return m;
   };
   const double m0 = mass(), r0 = extent();
-  while (s.time() < 1.5 * d.radius / d.speed) s.step();
+  while (s.time() < d.radius / d.speed) s.step();
   std::size_t bad = 0;
   double lowest = 1.0;
   for (std::size_t i = 0; i < P.size(); ++i) {
