@@ -113,8 +113,9 @@ template <int D, class F, class Skip>
 
 // The pairs read straight from the candidate lists as a sweep reaches them (ModelOptions::pair_cache
 // false): the kernel is evaluated, in double precision, by every sweep that visits a pair, and nothing
-// is stored. Cheaper than a refreshed PairList where one sweep a force evaluation visits nearly every
-// pair (DualSPHysics' dam break: Verlet, no kernel correction, no surface tension), dearer where four do.
+// is stored. As fast as a refreshed PairList, with 10 B less a candidate, where one sweep a force
+// evaluation visits nearly every pair (DualSPHysics' dam break: Verlet, no kernel correction, no surface
+// tension); slower where four do.
 // Both directions of a pair compute the same |x_ij|^2, so the same W and dW: sums stay antisymmetric.
 template <int D, class K> struct CandidatePairs {
   std::span<const std::uint32_t> start, candidates;  // views of a NeighbourSearch, valid until its next build

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // rime.integrate:flow_steps: the flow step by the paper's predictor-corrector (eq. 35-36 completed as the
 // midpoint rule), or by Integrator::verlet, one force evaluation a step (Monaghan 1989, as DualSPHysics
-// steps it), for comparing with that peer.
+// steps it), for comparing with that peer; the stable time step, and the reordering by cell between steps.
 module;
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -83,6 +84,50 @@ template <int D> void Solver<D>::step_verlet() {
     });
   }
   end_flow_step();
+}
+
+// The stable time step of eq. 37 (completed as in the paper notes) from the rates just computed.
+template <int D> TimeStepBounds Solver<D>::stable_bounds(bool flow) const {
+  const auto& k = S_.constants;
+  const auto& C = S_.options.dt_coefficients;
+  const double h = k.h;
+  double vmax = 0.0, fmax = 0.0, diffusivity = 0.0;  // maxima: the same for any thread count
+#pragma omp parallel for schedule(static, 64) reduction(max : vmax, fmax, diffusivity) if (P_.size() >= light_loop_threads_from)
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (flow && P_.kind[i] == Kind::fluid) {
+      vmax = std::max(vmax, P_.v[i].norm());
+      fmax = std::max(fmax, rates_.dv[i].norm());
+    }
+    if (S_.options.heat && !P_.T_held[i]) {
+      const auto& curve = S_.materials[P_.material[i]].curve;
+      const double rho_th = P_.m_th[i] / P_.V(i);
+      diffusivity = std::max(diffusivity, aux_.lambda[i] / (rho_th * std::min(curve.c_s, curve.c_l)));
+    }
+  }
+  TimeStepBounds b;
+  if (flow) {
+    b.acoustic = C.cfl * h / (k.c0 + vmax);
+    if (fmax > 0.0) b.force = C.force * std::sqrt(h / fmax);
+    if (k.mu > 0.0) b.viscous = C.viscous * k.rho0 * h * h / k.mu;
+    if (k.sigma > 0.0) b.surface = C.surface * std::sqrt(k.rho0 * h * h * h / (2.0 * pi * k.sigma));
+  }
+  if (diffusivity > 0.0) b.heat = C.heat * h * h / diffusivity;
+  return b;
+}
+
+// Between steps: the rates and auxiliary fields move with their particles; the candidate lists are
+// rebuilt (their indices are stale), the pair cache is refreshed by the next evaluation.
+template <int D> void Solver<D>::reorder_by_cell() {
+  const Stopwatch watch(times_.neighbours);
+  const auto order = search_.cell_order(P_.x);
+  P_.permute(order);
+  aux_.permute(order);
+  rates_.permute(order);
+  if (!v_previous_.empty()) { rime::permute(v_previous_, order); rime::permute(rho_previous_, order); }
+  mark_walls_fixed();
+  search_.build(P_.x);
+  pairs_current_ = false;
+  next_reorder_ = n_ + S_.options.reorder_every;
 }
 
 }  // namespace rime
