@@ -27,6 +27,7 @@ void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
   c->add_option("--out", r.out, "output directory");
   c->add_flag("--quiet", r.quiet, "no progress lines");
   c->add_flag("--physical-ice", r.physical_ice, "ice keeps its own conductivity (the paper's eq. 31-33 correction off)");
+  c->add_option("--particle-shifting", r.particle_shifting, "A of Lind's particle shifting (0: off, the paper's model)")->check(CLI::Range(0.0, 6.0));
 }
 
 // The command line of a run, as saved in its checkpoint, parsed again to rebuild its case.

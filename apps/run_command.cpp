@@ -47,6 +47,7 @@ DropletImpact impact_from(const RunArgs& a) {
   if (a.weber > 0.0) d.sigma = water().rho * d.speed * d.speed * 2.0 * d.radius / a.weber;
   if (!a.case_file.empty()) apply_case_file(a.case_file, d);
   if (a.physical_ice) d.ice.enabled = false;
+  if (a.particle_shifting >= 0.0) d.particle_shifting = a.particle_shifting;
   return d;
 }
 

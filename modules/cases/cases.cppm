@@ -30,6 +30,7 @@ struct DropletImpact {
   int wall_layers = 0;              // 0: enough for a full kernel support
   double gap = 1.0;                 // initial gap between droplet and wall, in dx (0: touching)
   double artificial_stress = 0.0;   // epsilon of Monaghan's artificial stress (ModelOptions), 0: the paper's model
+  double particle_shifting = 0.0;   // A of ParticleShifting (ModelOptions), 0: the paper's model
   bool heat = true;
   // eq. 31-33; the paper's studies turn it on (hu_case): its eq. 33, alpha ~ v^-0.99, is where the
   // paper's icing time gets its fall with impact speed. Off here, so a bare DropletImpact has ice of
@@ -73,6 +74,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   if (d.sound_speed <= 0.0) c.sound_speed = 2.0 * default_sound_speed(c);
   c.model.ice = d.ice;
   c.model.artificial_stress = d.artificial_stress;
+  c.model.particle_shifting = d.particle_shifting;
   return c;
 }
 

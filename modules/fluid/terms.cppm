@@ -14,6 +14,7 @@ template <int D> struct RateSum {
   double heat = 0.0;  // sum_j G_ij (T_j - T_i), W (W/m in 2-D): de gets heat / m_i once the pairs are summed
   Vec<D> dv = Vec<D>::Zero();
   Vec<D> dx = Vec<D>::Zero();  // correction of the advection velocity (eq. 34)
+  Vec<D> gradC = Vec<D>::Zero();  // particle concentration gradient (ParticleShifting)
 };
 
 // 1/(|x_ij|^2 + 0.01 h^2) and 1/((rho_i + rho_j)/2), shared by several terms: written once, the
@@ -76,6 +77,31 @@ template <int D> struct ArtificialStress {
     const double Rj = P.p[q.j] < 0.0 ? -epsilon * P.p[q.j] * c.inv_rho[q.j] * c.inv_rho[q.j] : 0.0;
     const double f = q.W * inverse_W_dx, f2 = f * f;
     s.dv -= q.gradW * (P.m[q.j] * (Ri + Rj) * f2 * f2);
+  }
+};
+
+// Against the clustering (not in the paper): particle shifting, Lind et al. 2012 (J. Comput. Phys. 231,
+// 1499-1523) with the diffusion coefficient of Skillen et al. 2013 (CMAME 265, 163-173): besides its
+// velocity a liquid particle moves by dr_s = -A h |v_i| dt grad C_i, down the gradient of the particle
+// concentration grad C_i = sum_j V_j (1 + 0.2 (W_ij/W(dx))^4) grad_i W_ij over every neighbour (walls
+// and ice complete the support). Near the free surface (nhat_i != 0) only its part along the surface,
+// (I - nhat nhat) dr_s, so the surface is not pushed out; on it (smoothed colour below
+// surface_colour, as Sun et al. 2017 leave their surface particles) none, since along the surface
+// the gradient drives the tip of a lamella outward. A particle at rest is not shifted.
+template <int D> struct ParticleShifting {
+  double A;
+  double inverse_W_dx;  // 1 / W(dx)
+  double surface_colour = 0.75;
+  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+    const double f = q.W * inverse_W_dx, f2 = f * f;
+    s.gradC += q.gradW * (c.V(q.j) * (1.0 + 0.2 * f2 * f2));
+  }
+  // dr_s / dt, added to the advection velocity
+  Vec<D> velocity(const Context<D>& c, std::size_t i, const RateSum<D>& s) const {
+    if (c.aux.cbar[i] < surface_colour) return Vec<D>::Zero();
+    Vec<D> u = s.gradC * (-A * c.k.h * c.P.v[i].norm());
+    const Vec<D>& n = c.aux.nhat[i];
+    return n.isZero() ? u : Vec<D>(u - n * n.dot(u));
   }
 };
 

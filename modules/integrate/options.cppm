@@ -21,6 +21,10 @@ enum class WettingModel { paper, contact_angle_normal };
 // together; for matching that peer, not the paper's scheme.
 enum class Integrator { predictor_corrector, verlet };
 
+// The remedy for the impact's particle clusters a rates sweep is compiled with (ModelOptions:
+// artificial_stress > 0 or particle_shifting > 0; at most one).
+enum class AntiClustering { none, artificial_stress, shifting };
+
 // Coefficients of the stable time step (eq. 37 completed as in the paper notes):
 // dt = min(cfl h/(c + |v|max), force sqrt(h/|f|max), viscous rho h^2/mu,
 //          surface sqrt(rho h^3/(2 pi sigma)), heat rho c_p h^2/lambda)
@@ -36,6 +40,7 @@ struct ModelOptions {
   double delta = 0.1;                // delta-SPH, eq. 16
   double beta_xsph = 0.05;           // velocity correction, eq. 34
   double artificial_stress = 0.0;    // epsilon of Monaghan's artificial stress (0: off, the paper's model)
+  double particle_shifting = 0.0;    // A of ParticleShifting (0: off, the paper's model; Skillen et al.: 1-6)
   double min_correction_eigenvalue = 0.2;
   double normal_threshold = 0.05;    // eq. 21's epsilon in |n| > epsilon/h (paper: 0.01; see ColourGradient)
   InterfaceConductance interface = InterfaceConductance::harmonic;

@@ -96,7 +96,7 @@ private:
   template <class Pairs> void solid_sweep(const Pairs& pairs);
   template <class Pairs> void colour_sweep(const Pairs& pairs);
   template <class Pairs> void normal_sweep(const Pairs& pairs);
-  template <class Interface, bool surface, bool viscous, bool stress, bool xsph, class Pairs> void rates_sweep(const Pairs& pairs, bool flow);
+  template <class Interface, bool surface, bool viscous, AntiClustering anti, bool xsph, class Pairs> void rates_sweep(const Pairs& pairs, bool flow);
   void refresh_pairs() const {
     std::visit([&](const auto& kern) { search_.refresh(P_.x, kern, pairs_); }, kernel_);
     pairs_current_ = true;
@@ -220,8 +220,10 @@ template <int D> template <class Pairs> void Solver<D>::sweeps(const Pairs& pair
   if (flow) {
     { const Stopwatch watch(times_.wall_sweep); solid_sweep(pairs); }
     // the correction matrices, smoothed colour and wall normals serve kernel correction and surface tension only
-    if (S_.options.kernel_correction || k.sigma > 0.0) { const Stopwatch watch(times_.colour_sweep); colour_sweep(pairs); }
-    if (k.sigma > 0.0) { const Stopwatch watch(times_.normal_sweep); normal_sweep(pairs); }
+    // the free-surface normals also tell particle shifting where to keep to the surface
+    const bool normals = k.sigma > 0.0 || S_.options.particle_shifting > 0.0;
+    if (S_.options.kernel_correction || normals) { const Stopwatch watch(times_.colour_sweep); colour_sweep(pairs); }
+    if (normals) { const Stopwatch watch(times_.normal_sweep); normal_sweep(pairs); }
   }
   const Stopwatch watch(times_.rates_sweep);
   // the terms are chosen here, once, not by branches in the pair loop
@@ -231,8 +233,9 @@ template <int D> template <class Pairs> void Solver<D>::sweeps(const Pairs& pair
       with(k.mu > 0.0, [&](auto viscous) {
         with(S_.options.beta_xsph != 0.0, [&](auto xsph) {
           using Interface = std::conditional_t<harmonic, HarmonicInterface, ArithmeticInterface>;
-          if (S_.options.artificial_stress > 0.0) rates_sweep<Interface, surface, viscous, true, xsph>(pairs, flow);
-          else rates_sweep<Interface, surface, viscous, false, xsph>(pairs, flow);
+          if (S_.options.particle_shifting > 0.0) rates_sweep<Interface, surface, viscous, AntiClustering::shifting, xsph>(pairs, flow);
+          else if (S_.options.artificial_stress > 0.0) rates_sweep<Interface, surface, viscous, AntiClustering::artificial_stress, xsph>(pairs, flow);
+          else rates_sweep<Interface, surface, viscous, AntiClustering::none, xsph>(pairs, flow);
         });
       });
     });
@@ -270,7 +273,7 @@ template <int D> template <class Pairs> void Solver<D>::solid_sweep(const Pairs&
 template <int D> template <class Pairs> void Solver<D>::colour_sweep(const Pairs& pairs) {
   const auto c = context();
   const KernelCorrection<D> correction{S_.options.min_correction_eigenvalue};
-  const bool correct = S_.options.kernel_correction, colour = S_.constants.sigma > 0.0;
+  const bool correct = S_.options.kernel_correction, colour = S_.constants.sigma > 0.0 || S_.options.particle_shifting > 0.0;
   for_each_particle(P_.size(), [&](std::size_t i) {
     // a wall with only walls around: no liquid particle reads its cbar or wall normal (nor does the
     // observer), so they are left as they were
@@ -316,17 +319,19 @@ template <int D> template <class Pairs> void Solver<D>::normal_sweep(const Pairs
 
 // Sweep 4: the rates of density, velocity and enthalpy (eq. 12-17, 22-28, 6/14).
 // Laminar viscosity only where mu > 0, surface tension only where sigma > 0, eq. 34 only where beta != 0.
-template <int D> template <class Interface, bool surface, bool viscous, bool stress, bool xsph, class Pairs> void Solver<D>::rates_sweep(const Pairs& pairs, bool flow) {
+template <int D> template <class Interface, bool surface, bool viscous, AntiClustering anti, bool xsph, class Pairs> void Solver<D>::rates_sweep(const Pairs& pairs, bool flow) {
   const auto c = context();
   const auto& o = S_.options;
   const auto optional = [](auto on, auto term) {
     if constexpr (decltype(on)::value) return std::make_tuple(term);
     else return std::tuple<>{};
   };
+  const double inverse_W_dx = 1.0 / std::visit([&](const auto& k) { return k.W(S_.constants.dx); }, kernel_);
   const auto flow_terms = std::tuple_cat(
       std::make_tuple(Continuity<D>{}, DensityDiffusion<D>{o.delta, S_.constants}, PressureGradient<D>{}, ArtificialViscosity<D>{o.alpha_pi}),
       optional(std::bool_constant<viscous>{}, LaminarViscosity<D>{}),
-      optional(std::bool_constant<stress>{}, ArtificialStress<D>{o.artificial_stress, 1.0 / std::visit([&](const auto& k) { return k.W(S_.constants.dx); }, kernel_)}),
+      optional(std::bool_constant<anti == AntiClustering::artificial_stress>{}, ArtificialStress<D>{o.artificial_stress, inverse_W_dx}),
+      optional(std::bool_constant<anti == AntiClustering::shifting>{}, ParticleShifting<D>{o.particle_shifting, inverse_W_dx}),
       std::make_tuple(WallRepulsion<D>{}),
       optional(std::bool_constant<surface>{}, SurfaceTension<D>{}), optional(std::bool_constant<xsph>{}, VelocityCorrection<D>{o.beta_xsph}));
   const HeatConduction<D, Interface> conduction{};
@@ -346,6 +351,7 @@ template <int D> template <class Interface, bool surface, bool viscous, bool str
       });
       s.dv += S_.constants.g;
       if constexpr (surface) s.dv += SurfaceTension<D>{}.force(c, i, s);
+      if constexpr (anti == AntiClustering::shifting) s.dx += ParticleShifting<D>{o.particle_shifting, inverse_W_dx}.velocity(c, i, s);
     } else if (conducts) {
       // between two temperature-held particles nothing evolves, and their fluxes cancel in the heat
       // booked to held particles: most of an isothermal wall has no other pairs

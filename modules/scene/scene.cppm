@@ -101,6 +101,9 @@ template <int D> void validate(const Case<D>& c) {
   require(c.model.alpha_pi >= 0.0 && c.model.alpha_pi <= 1.0, "alpha_pi", c.model.alpha_pi, "[0, 1]");
   require(c.model.delta >= 0.0 && c.model.delta <= 1.0, "delta", c.model.delta, "[0, 1]");
   require(c.model.beta_xsph >= 0.0 && c.model.beta_xsph <= 0.5, "beta_xsph", c.model.beta_xsph, "[0, 0.5]");
+  require(c.model.particle_shifting >= 0.0 && c.model.particle_shifting <= 6.0, "particle_shifting", c.model.particle_shifting, "[0, 6]");
+  require(c.model.particle_shifting == 0.0 || c.model.artificial_stress == 0.0, "artificial_stress", c.model.artificial_stress,
+          "0 where particle_shifting is on (one remedy for the clustering at a time)");
   require(c.model.dt_fixed >= 0.0, "dt_fixed", c.model.dt_fixed, ">= 0 s");
   if (c.materials.empty() || c.materials.size() > 255) throw InputError("materials: need 1 to 255 materials");
   if (c.bodies.empty()) throw InputError("bodies: the case has no bodies");

@@ -88,25 +88,37 @@ TEST_CASE("Hu et al.: the impact keeps liquid particles apart", "[acceptance][pa
   }
 }
 
-// Close liquid pairs at the heat-stage start with Monaghan's artificial stress at epsilon (0: the paper's model).
-long close_pairs_with_stress(double epsilon) {
-  const DropletImpact d = hu_case(2.0, 8);
-  Case<2> c = droplet_on_wall<2>(d);
-  c.model.artificial_stress = epsilon;
+// Close liquid pairs at the heat-stage start with Monaghan's artificial stress at epsilon and particle
+// shifting at A (both 0: the paper's model).
+long close_pairs_with(double epsilon, double A = 0.0) {
+  DropletImpact d = hu_case(2.0, 8);
+  d.artificial_stress = epsilon;
+  d.particle_shifting = A;
+  const Case<2> c = droplet_on_wall<2>(d);
   for (const auto& s : simulate(c, impact_run(d)))
     if (s.stage == Stage::heat) return close_liquid_pairs(s, c.dx);
   return -1;
 }
+long close_pairs_paper() { static const long n = close_pairs_with(0.0); return n; }
 
 // Measured (session 7): a short-range repulsion where the pressure is negative prevents the clusters,
 // R/dx = 8 at 2 m/s: 84 / 50 / 28 / 6 pairs at epsilon = 0 / 0.2 / 0.3 / 0.5; R/dx = 20: 302 / 78 / 24 / 4
 // (0.2 / 0.3 / 0.5). It is not the default: it changes the spreading (R/dx = 20, epsilon = 0.5:
 // beta_max 4.13 / 3.75 / 4.31 / 4.05 at 1 / 1.4 / 1.7 / 2 m/s, no longer rising with speed).
 TEST_CASE("Hu et al.: artificial stress keeps the impact's liquid particles apart", "[acceptance][paper]") {
-  const long paper = close_pairs_with_stress(0.0), stressed = close_pairs_with_stress(0.5);
+  const long paper = close_pairs_paper(), stressed = close_pairs_with(0.5);
   INFO(paper << " close pairs with the paper's model, " << stressed << " with artificial stress 0.5");
   REQUIRE(stressed >= 0);
   CHECK(stressed * 5 <= paper);
+}
+
+// Particle shifting (Lind et al. 2012) spreads the particles evenly where they are not on the surface;
+// measured, R/dx = 8 at 2 m/s: 84 close pairs without, 8 with A = 1; R/dx = 20: 302 without, 2 with A = 1.
+TEST_CASE("Hu et al.: particle shifting keeps the impact's liquid particles apart", "[acceptance][paper]") {
+  const long paper = close_pairs_paper(), shifted = close_pairs_with(0.0, 1.0);
+  INFO(paper << " close pairs with the paper's model, " << shifted << " with particle shifting A = 1");
+  REQUIRE(shifted >= 0);
+  CHECK(shifted * 5 <= paper);
 }
 
 // Known to fail at R/dx = 8 since the impact sound speed is 20 U (4.61 at 1 m/s, 4.55 at 2 m/s; at 10 U it

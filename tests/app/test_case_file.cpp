@@ -75,6 +75,11 @@ artificial_stress = 0.3
   CHECK(d.artificial_stress == 0.3);
 }
 
+TEST_CASE("particle shifting is read from [numerics]", "[case-file]") {
+  CHECK(parse("[numerics]\nparticle_shifting = 1.5\n").particle_shifting == 1.5);
+  CHECK_THAT(error_of("[numerics]\nparticle_shifting = 7\n"), ContainsSubstring("numerics.particle_shifting = 7.000000 is out of range"));
+}
+
 TEST_CASE("the dimensionless alternatives set sigma and mu", "[case-file]") {
   const DropletImpact d = parse("[droplet]\nspeed = 2.0\nradius = 1.3e-3\nreynolds = 5200\n[surface]\nweber = 144.4\n");
   CHECK(std::abs(water().rho * 2.0 * 2.6e-3 / d.viscosity - 5200.0) < 1e-9 * 5200.0);

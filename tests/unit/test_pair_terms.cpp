@@ -78,3 +78,36 @@ TEST_CASE("artificial stress pushes apart close particles only where the pressur
     CHECK(s.dv[1] == 0.0);
   }
 }
+
+// Particle shifting (Lind et al. 2012; an option against the clustering, not the paper's model).
+TEST_CASE("particle shifting moves a particle away from a close neighbour, along the surface only near it", "[unit][fluid]") {
+  const double dx = 1e-4, r = 0.5 * dx;
+  TwoParticles two(Vec<2>(r, 0.0), 1000.0, 1000.0);
+  const double inverse_W_dx = 1.0 / two.W.W(dx);
+  const ParticleShifting<2> shifting{2.0, inverse_W_dx};
+  const auto q = two.pair();
+  RateSum<2> s;
+  shifting(two.context(), q, s);
+  const double f = q.W * inverse_W_dx;
+  CHECK_THAT(s.gradC[0], WithinRel(q.gradW[0] * (1e-5 / 1000.0) * (1.0 + 0.2 * f * f * f * f), 1e-12));
+  two.aux.cbar = {1.0, 1.0};  // inside the liquid
+  SECTION("a particle at rest stays") { CHECK(shifting.velocity(two.context(), 0, s).isZero()); }
+  SECTION("inside the liquid: -A h |v| grad C, away from j (at +x)") {
+    two.P.v[0] = Vec<2>(0.0, -3.0);
+    const Vec<2> u = shifting.velocity(two.context(), 0, s);
+    CHECK(u[0] < 0.0);
+    CHECK_THAT(u[0], WithinRel(-2.0 * two.k.h * 3.0 * s.gradC[0], 1e-12));
+  }
+  SECTION("near the free surface: no part along its normal") {
+    two.P.v[0] = Vec<2>(0.0, -3.0);
+    two.aux.nhat[0] = Vec<2>(1.0, 1.0).normalized();
+    const Vec<2> u = shifting.velocity(two.context(), 0, s);
+    CHECK(u.norm() > 0.0);
+    CHECK(std::abs(u.dot(two.aux.nhat[0])) < 1e-12 * u.norm());
+  }
+  SECTION("on the free surface: none") {
+    two.P.v[0] = Vec<2>(0.0, -3.0);
+    two.aux.cbar[0] = 0.6;
+    CHECK(shifting.velocity(two.context(), 0, s).isZero());
+  }
+}
