@@ -22,7 +22,8 @@ target_sources(rime
     rime.cppm
   PRIVATE
     thermal/implicit.cpp
-    integrate/solver_instances.cpp
+    integrate/solver_2d.cpp
+    integrate/solver_3d.cpp
     stepper/simulate.cpp
     io/writer.cpp io/checkpoint.cpp
     verify/fluid_cases.cpp verify/flow_cases.cpp verify/thermal_cases.cpp verify/stage_cases.cpp verify/reference_tables.cpp verify/registry.cpp

@@ -6,7 +6,7 @@ export import :solver;
 export import :heat_steps;
 export import :flow_steps;
 
-// Compiled once, in solver_instances.cpp: an importer does not instantiate the sweeps again (the rates
-// sweep alone has 32 term sets times 3 pair sources).
+// Compiled once, in solver_2d.cpp and solver_3d.cpp: an importer does not instantiate the sweeps again (the rates
+// sweep alone has 48 term sets times 3 pair sources).
 extern template class rime::Solver<2>;
 extern template class rime::Solver<3>;
