@@ -22,6 +22,9 @@ struct TwoParticles {
     aux.resize(2);
     inv_rho = {1.0 / rho0, 1.0 / rho1};
   }
+  // closer than the spacing dx = k.dx: where the remedies for the clustering act
+  static TwoParticles half_spacing_apart() { return TwoParticles(Vec<2>(0.5e-4, 0.0), 1000.0, 1000.0); }
+  double inverse_W_dx() const { return 1.0 / W.W(k.dx); }
   Context<2> context() const { return {P, aux, k, W.W(0.0), inv_rho}; }
   Pair<2> pair() const {
     const Vec<2> xij = P.x[0] - P.x[1];
@@ -56,9 +59,8 @@ TEST_CASE("delta-SPH diffusion moves density from the denser particle to the lig
 
 // Monaghan's artificial stress (an option against the clustering, not the paper's model).
 TEST_CASE("artificial stress pushes apart close particles only where the pressure is negative", "[unit][fluid]") {
-  const double dx = 1e-4, r = 0.5 * dx;
-  TwoParticles two(Vec<2>(r, 0.0), 1000.0, 1000.0);
-  const double inverse_W_dx = 1.0 / two.W.W(dx);
+  TwoParticles two = TwoParticles::half_spacing_apart();
+  const double inverse_W_dx = two.inverse_W_dx();
   const ArtificialStress<2> stress{0.2, inverse_W_dx};
   const auto q = two.pair();
   SECTION("no force at positive pressure") {
@@ -81,9 +83,8 @@ TEST_CASE("artificial stress pushes apart close particles only where the pressur
 
 // Particle shifting (Lind et al. 2012; an option against the clustering, not the paper's model).
 TEST_CASE("particle shifting moves a particle away from a close neighbour, along the surface only near it", "[unit][fluid]") {
-  const double dx = 1e-4, r = 0.5 * dx;
-  TwoParticles two(Vec<2>(r, 0.0), 1000.0, 1000.0);
-  const double inverse_W_dx = 1.0 / two.W.W(dx);
+  TwoParticles two = TwoParticles::half_spacing_apart();
+  const double inverse_W_dx = two.inverse_W_dx();
   const ParticleShifting<2> shifting{2.0, inverse_W_dx};
   const auto q = two.pair();
   RateSum<2> s;
