@@ -22,6 +22,7 @@ struct RunArgs {
   double wall_temperature = -25.0; // C
   double weber = 0.0;              // > 0: set sigma from We = rho v^2 D / sigma
   int resolution = 10;             // R_d / dx
+  int dimensions = 2;              // 2 (the paper's setting) or 3
   double t_end = 10.0;             // s (the run stops earlier once frozen)
   double flow_until = 0.0;         // s: the heat stage starts by then (0: impact_run's 4 R_d / U)
   double every = 2e-4;             // s between field snapshots during the flow stage

@@ -21,6 +21,7 @@ void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
   c->add_option("--wall-temperature", r.wall_temperature, "wall temperature, C")->check(CLI::Range(-150.0, 0.0));
   c->add_option("--weber", r.weber, "Weber number rho v^2 D / sigma (sets sigma)")->check(CLI::Range(1e-3, 1e5));
   c->add_option("--resolution", r.resolution, "droplet radius / particle spacing")->check(CLI::Range(4, 400));
+  c->add_option("--dimensions", r.dimensions, "2 (the paper's setting) or 3")->check(CLI::IsMember({2, 3}));
   c->add_option("--t-end", r.t_end, "end time, s (a run stops once frozen)")->check(CLI::Range(1e-6, 1e4));
   c->add_option("--flow-until", r.flow_until, "latest start of the heat stage, s (default 4 R/U)")->check(CLI::Range(0.0, 1e4));
   c->add_option("--every", r.every, "field snapshot interval in the flow stage, s")->check(CLI::Range(1e-7, 1.0));

@@ -19,17 +19,20 @@ namespace rime::app {
 void apply_case_file(const std::string& path, DropletImpact& d);  // case_file.cpp
 
 namespace {
-// Frozen particles red, liquid blue (mushy in between by liquid fraction), wall grey: the paper's fig. 3.
-template <class S> void cloud_chart(const S& s, const std::string& path, double dx) {
+// Frozen particles red, liquid blue (mushy in between by liquid fraction), wall grey: the paper's fig. 3;
+// in 3-D the particles within half a spacing of the plane y = 0 through the impact axis.
+template <int D> void cloud_chart(const Snapshot<D>& s, const std::string& path, double dx) {
+  constexpr int up = D - 1;
   std::vector<double> x, y;
   std::vector<std::string> colour;
   double reach = 0.0;
   for (std::size_t i = 0; i < s.x.size(); ++i) if (s.kind[i] != Kind::wall) reach = std::max(reach, std::abs(s.x[i][0]));
   for (std::size_t i = 0; i < s.x.size(); ++i) {
+    if (up == 2 && std::abs(s.x[i][1]) > 0.5 * dx) continue;
     // the top wall layers under the droplet are enough
-    if (s.kind[i] == Kind::wall && (s.x[i][1] < -2.0 * dx || std::abs(s.x[i][0]) > reach + 3.0 * dx)) continue;
+    if (s.kind[i] == Kind::wall && (s.x[i][up] < -2.0 * dx || std::abs(s.x[i][0]) > reach + 3.0 * dx)) continue;
     x.push_back(s.x[i][0]);
-    y.push_back(s.x[i][1]);
+    y.push_back(s.x[i][up]);
     const int red = static_cast<int>(std::lround(220 * (1.0 - s.phi[i]))), blue = static_cast<int>(std::lround(220 * s.phi[i]));
     colour.push_back(s.kind[i] == Kind::wall ? std::string("#999999") : fmt::format("rgb({},40,{})", red, blue));
   }
@@ -63,26 +66,24 @@ struct LoopState {
 };
 }  // namespace
 
-RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile std::sig_atomic_t* stop) {
-  const DropletImpact d = impact_from(a);
-  require(d.wall_temperature < 0.0, "wall temperature", d.wall_temperature, "< 0 C for a freezing study");
-  require(a.t_end > 0.0, "t_end", a.t_end, "> 0 s");
-  const Case<2> c = droplet_on_wall<2>(d);
+namespace {
+template <int D> RunSummary run_case_in(const RunArgs& a, const DropletImpact& d, const std::string& stem, const volatile std::sig_atomic_t* stop) {
+  const Case<D> c = droplet_on_wall<D>(d);
   RunOptions o = impact_run(d, a.t_end);
   if (a.flow_until > 0.0) o.flow_until = a.flow_until;
   const std::string checkpoint_path = a.out + "/checkpoint.h5";
-  std::optional<Checkpoint<2>> resume;
-  std::unique_ptr<RunWriter<2>> writer;
+  std::optional<Checkpoint<D>> resume;
+  std::unique_ptr<RunWriter<D>> writer;
   LoopState loop;
   if (!a.resume.empty()) {
     CheckpointExtras extras;
-    resume = load_checkpoint<2>(checkpoint_path, &extras);
+    resume = load_checkpoint<D>(checkpoint_path, &extras);
     loop = LoopState::from(extras.values);
-    writer = std::make_unique<RunWriter<2>>(a.out, stem, c, extras.writer);
+    writer = std::make_unique<RunWriter<D>>(a.out, stem, c, extras.writer);
     if (!a.quiet) fmt::print("  resuming at step {} (t = {:.6e} s) from {}\n", resume->solver.step, resume->solver.t, checkpoint_path);
     if (!writer->notice().empty()) fmt::print(stderr, "rime: {}\n", writer->notice());
   } else {
-    writer = std::make_unique<RunWriter<2>>(a.out, stem, c);
+    writer = std::make_unique<RunWriter<D>>(a.out, stem, c);
   }
   RunSummary r;
   r.beta_max = loop.beta_max;
@@ -91,7 +92,7 @@ RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile st
   const double wall_before = loop.wall_before;  // wall time of the run before its resume
   auto wall = [&] { return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   double next_print = 0.0, next_checkpoint = a.checkpoint_seconds > 0.0 ? a.checkpoint_seconds : 1e300;
-  auto save = [&](const Snapshot<2>& s) {
+  auto save = [&](const Snapshot<D>& s) {
     loop.beta_max = r.beta_max;
     loop.extent_max = r.extent_max;
     loop.wall_before = wall();
@@ -166,6 +167,15 @@ RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile st
   r.xdmf = writer->xdmf_path();
   r.csv = writer->csv_path();
   return r;
+}
+}  // namespace
+
+RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile std::sig_atomic_t* stop) {
+  const DropletImpact d = impact_from(a);
+  require(d.wall_temperature < 0.0, "wall temperature", d.wall_temperature, "< 0 C for a freezing study");
+  require(a.t_end > 0.0, "t_end", a.t_end, "> 0 s");
+  require(a.dimensions == 2 || a.dimensions == 3, "dimensions", a.dimensions, "2 or 3");
+  return a.dimensions == 3 ? run_case_in<3>(a, d, stem, stop) : run_case_in<2>(a, d, stem, stop);
 }
 
 namespace {

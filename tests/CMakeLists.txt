@@ -40,6 +40,12 @@ if(RIME_BUILD_APPS)
   set_tests_properties(restart_kill_and_resume PROPERTIES LABELS "app-restart" TIMEOUT 300)
 endif()
 
+# A coarse 3-D impact through the app (--dimensions 3), into its heat stage.
+if(RIME_BUILD_APPS)
+  add_test(NAME app_run_3d COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/run_3d.sh $<TARGET_FILE:rime_app> ${CMAKE_CURRENT_BINARY_DIR}/run_3d)
+  set_tests_properties(app_run_3d PROPERTIES LABELS "app" TIMEOUT 300)
+endif()
+
 # libFuzzer on the case-file parser (asan preset: the whole library carries -fsanitize=fuzzer-no-link),
 # seeded from the shipped cases, for a bounded time.
 if(RIME_BUILD_FUZZ AND RIME_BUILD_APPS)

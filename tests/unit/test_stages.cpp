@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // When the heat stage starts: at flow_until, or once the spreading stalls (spreading_hold).
 #include <catch2/catch_test_macros.hpp>
+#include <cmath>
 #include <limits>
 import rime;
 
@@ -27,4 +28,16 @@ TEST_CASE("the heat stage starts at flow_until, or earlier once the spreading st
   INFO("heat stage from " << early << " s");
   CHECK(early < 4.0 * R_over_U);
   CHECK(early > o.spreading_hold);
+}
+
+// The implicit heat stage takes steps of up to 10 ms; a run still ends at the time it was asked for.
+TEST_CASE("a run whose heat stage reaches t_end ends at t_end", "[stages]") {
+  const DropletImpact d = hu_case(2.0, 6);
+  RunOptions o = impact_run(d, 3e-3);
+  o.flow_until = 2e-4;
+  double t = 0.0;
+  Stage stage = Stage::flow;
+  for (const auto& s : simulate(droplet_on_wall<2>(d), o)) { t = s.t; stage = s.stage; }
+  CHECK(stage == Stage::heat);
+  CHECK(std::abs(t - o.t_end) <= 1e-12 * o.t_end);
 }
