@@ -219,8 +219,8 @@ template <int D> template <class Pairs> void Solver<D>::sweeps(const Pairs& pair
   const auto& k = S_.constants;
   if (flow) {
     { const Stopwatch watch(times_.wall_sweep); solid_sweep(pairs); }
-    // the correction matrices, smoothed colour and wall normals serve kernel correction and surface tension only
-    // the free-surface normals also tell particle shifting where to keep to the surface
+    // the correction matrices, smoothed colour and normals serve kernel correction and surface tension
+    // only, and particle shifting, which keeps to the free surface where the normals say it is near
     const bool normals = k.sigma > 0.0 || S_.options.particle_shifting > 0.0;
     if (S_.options.kernel_correction || normals) { const Stopwatch watch(times_.colour_sweep); colour_sweep(pairs); }
     if (normals) { const Stopwatch watch(times_.normal_sweep); normal_sweep(pairs); }
