@@ -327,11 +327,12 @@ template <int D> template <class Interface, bool surface, bool viscous, AntiClus
     else return std::tuple<>{};
   };
   const double inverse_W_dx = 1.0 / std::visit([&](const auto& k) { return k.W(S_.constants.dx); }, kernel_);
+  const ParticleShifting<D> shifting{o.particle_shifting, inverse_W_dx};  // a pair term, and a velocity once summed
   const auto flow_terms = std::tuple_cat(
       std::make_tuple(Continuity<D>{}, DensityDiffusion<D>{o.delta, S_.constants}, PressureGradient<D>{}, ArtificialViscosity<D>{o.alpha_pi}),
       optional(std::bool_constant<viscous>{}, LaminarViscosity<D>{}),
       optional(std::bool_constant<anti == AntiClustering::artificial_stress>{}, ArtificialStress<D>{o.artificial_stress, inverse_W_dx}),
-      optional(std::bool_constant<anti == AntiClustering::shifting>{}, ParticleShifting<D>{o.particle_shifting, inverse_W_dx}),
+      optional(std::bool_constant<anti == AntiClustering::shifting>{}, shifting),
       std::make_tuple(WallRepulsion<D>{}),
       optional(std::bool_constant<surface>{}, SurfaceTension<D>{}), optional(std::bool_constant<xsph>{}, VelocityCorrection<D>{o.beta_xsph}));
   const HeatConduction<D, Interface> conduction{};
@@ -351,7 +352,7 @@ template <int D> template <class Interface, bool surface, bool viscous, AntiClus
       });
       s.dv += S_.constants.g;
       if constexpr (surface) s.dv += SurfaceTension<D>{}.force(c, i, s);
-      if constexpr (anti == AntiClustering::shifting) s.dx += ParticleShifting<D>{o.particle_shifting, inverse_W_dx}.velocity(c, i, s);
+      if constexpr (anti == AntiClustering::shifting) s.dx += shifting.velocity(c, i, s);
     } else if (conducts) {
       // between two temperature-held particles nothing evolves, and their fluxes cancel in the heat
       // booked to held particles: most of an isothermal wall has no other pairs
