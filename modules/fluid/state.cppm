@@ -5,6 +5,7 @@ module;
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <utility>
 #include <vector>
 export module rime.fluid:state;
@@ -87,10 +88,24 @@ template <class F> void for_each_particle(std::size_t n, F&& f) {
   for (std::size_t i = 0; i < n; ++i) f(i);
 }
 
-// for_each_particle for a loop of a few nanoseconds a particle: one thread below light_loop_threads_from.
+// for_each_particle for a loop of a few nanoseconds a particle: one thread below light_loop_threads_from,
+// else one contiguous block a thread. Such loops stream memory, and with chunks of 64 the two threads
+// wrote the cache lines that straddle each chunk boundary in turn: the Verlet update of the 44k
+// peer-matched dam break took 0.37 ms on two threads against 0.24 on one, 0.20 in blocks.
 template <class F> void for_each_particle_light(std::size_t n, F&& f) {
-#pragma omp parallel for schedule(static, 64) if (n >= light_loop_threads_from)
+#pragma omp parallel for schedule(static) if (n >= light_loop_threads_from)
   for (std::size_t i = 0; i < n; ++i) f(i);
+}
+
+// body(std::true_type) where an axis is periodic, body(std::false_type) otherwise: a pair loop then
+// tests the periods once a particle, not twice a pair (about 5 % of the peer-matched rates sweep).
+template <int D, class F> [[gnu::always_inline]] inline void with_periodic(const Vec<D>& period, F&& body) {
+  if ((period.array() > 0.0).any()) body(std::true_type{});
+  else body(std::false_type{});
+}
+template <int D, bool periodic> [[gnu::always_inline]] inline Vec<D> separation(const Vec<D>& d, const Vec<D>& period) {
+  if constexpr (periodic) return minimum_image<D>(d, period);
+  else return d;
 }
 
 // Calls term(pair) for every neighbour j of i, in the pair list's fixed order.
@@ -102,13 +117,16 @@ template <int D, class F, class Skip>
   const std::uint32_t* candidates = pl.candidates.data() + b;
   const std::uint16_t* slot = pl.slot.data();
   const Vec<D> xi = x[i];
-  for (std::uint32_t k = b; k < e; ++k) {
-    const std::size_t j = candidates[slot[k]];
-    if (skip(j)) continue;
-    const Vec<D> xij = minimum_image<D>(xi - x[j], pl.period);
-    const Vec<D> gradW = pl.gradW(xij, k);
-    f(Pair<D>{i, j, xij.norm(), pl.kernel(k), xij, gradW, aux.L[i] * gradW});
-  }
+  const Mat<D> Li = aux.L[i];
+  with_periodic<D>(pl.period, [&](auto periodic) __attribute__((always_inline)) {
+    for (std::uint32_t k = b; k < e; ++k) {
+      const std::size_t j = candidates[slot[k]];
+      if (skip(j)) continue;
+      const Vec<D> xij = separation<D, periodic>(xi - x[j], pl.period);
+      const Vec<D> gradW = pl.gradW(xij, k);
+      f(Pair<D>{i, j, xij.norm(), pl.kernel(k), xij, gradW, Li * gradW});
+    }
+  });
 }
 
 // The pairs read straight from the candidate lists as a sweep reaches them (ModelOptions::pair_cache
@@ -131,15 +149,18 @@ template <int D, class K, class F, class Skip>
                                                  Skip&& skip) {
   const std::uint32_t* candidates = pl.candidates.data();
   const Vec<D> xi = x[i];
-  for (std::uint32_t c = pl.start[i], e = pl.start[i + 1]; c < e; ++c) {
-    const std::size_t j = candidates[c];
-    const Vec<D> xij = minimum_image<D>(xi - x[j], pl.period);
-    const double r2 = xij.squaredNorm();
-    if (!(r2 < pl.support2) || skip(j)) continue;  // also for NaN
-    const KernelValues w = pl.kernel.values(r2);
-    const Vec<D> gradW = xij * w.dW;
-    f(Pair<D>{i, j, std::sqrt(r2), w.W, xij, gradW, aux.L[i] * gradW});
-  }
+  const Mat<D> Li = aux.L[i];
+  with_periodic<D>(pl.period, [&](auto periodic) __attribute__((always_inline)) {
+    for (std::uint32_t c = pl.start[i], e = pl.start[i + 1]; c < e; ++c) {
+      const std::size_t j = candidates[c];
+      const Vec<D> xij = separation<D, periodic>(xi - x[j], pl.period);
+      const double r2 = xij.squaredNorm();
+      if (!(r2 < pl.support2) || skip(j)) continue;  // also for NaN
+      const KernelValues w = pl.kernel.values(r2);
+      const Vec<D> gradW = xij * w.dW;
+      f(Pair<D>{i, j, std::sqrt(r2), w.W, xij, gradW, Li * gradW});
+    }
+  });
 }
 
 template <class Pairs, int D, class F>

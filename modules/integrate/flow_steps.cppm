@@ -92,7 +92,7 @@ template <int D> TimeStepBounds Solver<D>::stable_bounds(bool flow) const {
   const auto& C = S_.options.dt_coefficients;
   const double h = k.h;
   double vmax = 0.0, fmax = 0.0, diffusivity = 0.0;  // maxima: the same for any thread count
-#pragma omp parallel for schedule(static, 64) reduction(max : vmax, fmax, diffusivity) if (P_.size() >= light_loop_threads_from)
+#pragma omp parallel for schedule(static) reduction(max : vmax, fmax, diffusivity) if (P_.size() >= light_loop_threads_from)
   for (std::size_t i = 0; i < P_.size(); ++i) {
     if (flow && P_.kind[i] == Kind::fluid) {
       vmax = std::max(vmax, P_.v[i].norm());
