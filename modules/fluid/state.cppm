@@ -80,11 +80,12 @@ template <int D> struct Rates {
 };
 
 // Runs f(i) for every particle, in parallel; f writes only to index i (gather), so results do not
-// depend on the thread count. Chunks of 64 dealt round-robin share the walls (first in set-up and cell
-// order) and the liquid evenly; schedule(dynamic) balanced as well but libomp 19 formats a string
-// (vsnprintf) for every chunk it hands out: 1.6 % of a Hu run.
+// depend on the thread count. Chunks of 256 dealt round-robin share the walls (first in set-up and cell
+// order) and the liquid evenly; with 64 the threads wrote the cache lines at chunk boundaries in turn
+// (the 107k paper-config colour sweep took 10 % longer on two threads). schedule(dynamic) balanced as
+// well but libomp 19 formats a string (vsnprintf) for every chunk it hands out: 1.6 % of a Hu run.
 template <class F> void for_each_particle(std::size_t n, F&& f) {
-#pragma omp parallel for schedule(static, 64)
+#pragma omp parallel for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) f(i);
 }
 
@@ -95,17 +96,6 @@ template <class F> void for_each_particle(std::size_t n, F&& f) {
 template <class F> void for_each_particle_light(std::size_t n, F&& f) {
 #pragma omp parallel for schedule(static) if (n >= light_loop_threads_from)
   for (std::size_t i = 0; i < n; ++i) f(i);
-}
-
-// body(std::true_type) where an axis is periodic, body(std::false_type) otherwise: a pair loop then
-// tests the periods once a particle, not twice a pair (about 5 % of the peer-matched rates sweep).
-template <int D, class F> [[gnu::always_inline]] inline void with_periodic(const Vec<D>& period, F&& body) {
-  if ((period.array() > 0.0).any()) body(std::true_type{});
-  else body(std::false_type{});
-}
-template <int D, bool periodic> [[gnu::always_inline]] inline Vec<D> separation(const Vec<D>& d, const Vec<D>& period) {
-  if constexpr (periodic) return minimum_image<D>(d, period);
-  else return d;
 }
 
 // Calls term(pair) for every neighbour j of i, in the pair list's fixed order.
@@ -122,7 +112,7 @@ template <int D, class F, class Skip>
     for (std::uint32_t k = b; k < e; ++k) {
       const std::size_t j = candidates[slot[k]];
       if (skip(j)) continue;
-      const Vec<D> xij = separation<D, periodic>(xi - x[j], pl.period);
+      const Vec<D> xij = nearest_image<D, periodic>(xi - x[j], pl.period);
       const Vec<D> gradW = pl.gradW(xij, k);
       f(Pair<D>{i, j, xij.norm(), pl.kernel(k), xij, gradW, Li * gradW});
     }
@@ -153,7 +143,7 @@ template <int D, class K, class F, class Skip>
   with_periodic<D>(pl.period, [&](auto periodic) __attribute__((always_inline)) {
     for (std::uint32_t c = pl.start[i], e = pl.start[i + 1]; c < e; ++c) {
       const std::size_t j = candidates[c];
-      const Vec<D> xij = separation<D, periodic>(xi - x[j], pl.period);
+      const Vec<D> xij = nearest_image<D, periodic>(xi - x[j], pl.period);
       const double r2 = xij.squaredNorm();
       if (!(r2 < pl.support2) || skip(j)) continue;  // also for NaN
       const KernelValues w = pl.kernel.values(r2);
