@@ -80,12 +80,14 @@ template <int D> struct Rates {
 };
 
 // Runs f(i) for every particle, in parallel; f writes only to index i (gather), so results do not
-// depend on the thread count. Chunks of 256 dealt round-robin share the walls (first in set-up and cell
-// order) and the liquid evenly; with 64 the threads wrote the cache lines at chunk boundaries in turn
-// (the 107k paper-config colour sweep took 10 % longer on two threads). schedule(dynamic) balanced as
-// well but libomp 19 formats a string (vsnprintf) for every chunk it hands out: 1.6 % of a Hu run.
+// depend on the thread count. Chunks of 256 handed to whichever thread is free: on this VM one core is
+// at times slower than the other, and with the chunks dealt round-robin (schedule(static, 256)) the
+// 44k peer-matched step took 8.2-8.3 ms on two threads against 6.5-6.6 ms so, in one window. (With 64
+// the threads wrote the cache lines at chunk boundaries in turn: the 107k paper-config colour sweep took
+// 10 % longer; and libomp 19 formats a string, vsnprintf, for every chunk it hands out: 1.6 % of a Hu
+// run with chunks of 64.)
 template <class F> void for_each_particle(std::size_t n, F&& f) {
-#pragma omp parallel for schedule(static, 256)
+#pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) f(i);
 }
 
