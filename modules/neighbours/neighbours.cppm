@@ -120,7 +120,7 @@ public:
     out.W.resize(store_W ? cand_.size() : 0);
     out.dW.resize(cand_.size());
     with_periodic<D>(period_, [&](auto periodic) {
-#pragma omp parallel for schedule(static, 64)
+#pragma omp parallel for schedule(dynamic, 256)
       for (std::size_t i = 0; i < n; ++i) {
         if (keep_still && still_[i]) continue;
         std::uint32_t k = start_[i];
@@ -291,7 +291,7 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
   constexpr std::uint32_t words = D == 2 ? 4 : 8, kept_bits = 64 * words;
   std::vector<std::uint64_t> within(n * words, 0);
   start_.assign(n + 1, 0);
-#pragma omp parallel for schedule(static, 64)
+#pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t count = 0;
     std::uint64_t* bits = within.data() + i * words;
@@ -310,7 +310,7 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
     start_[i + 1] += start_[i];
   }
   cand_.resize(start_[n]);
-#pragma omp parallel for schedule(static, 64)
+#pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t k = start_[i];
     const std::uint64_t* bits = within.data() + i * words;
@@ -319,7 +319,7 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
     });
   }
   still_.assign(fixed_.size() == n ? n : 0, 0);
-#pragma omp parallel for schedule(static, 64)
+#pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < still_.size(); ++i)
     still_[i] = fixed_[i] && std::all_of(cand_.begin() + start_[i], cand_.begin() + start_[i + 1], [&](std::uint32_t jj) { return fixed_[jj] != 0; });
   x0_ = x;
