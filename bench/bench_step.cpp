@@ -19,6 +19,7 @@
 #include <memory>
 #include <numeric>
 #include <random>
+#include <string>
 #include <vector>
 import rime;
 
@@ -43,21 +44,30 @@ const char* label(long config) {
                          : config == peer_verlet ? "peer-matched (Wendland C2), Verlet" : "peer-matched (Wendland C2), predictor-corrector";
 }
 
-// Resident memory of this process now, bytes (Linux /proc/self/statm).
-double resident_bytes() {
-  std::ifstream statm("/proc/self/statm");
-  double pages = 0.0, resident = 0.0;
-  statm >> pages >> resident;
-  return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
+// Resident memory of this process now, and its peak so far (VmHWM), bytes (Linux /proc/self/status).
+struct Resident {
+  double now = 0.0, peak = 0.0;
+};
+Resident resident_bytes() {
+  std::ifstream status("/proc/self/status");
+  Resident r;
+  for (std::string key; status >> key;) {
+    double kB = 0.0;
+    if (key == "VmRSS:" && status >> kB) r.now = 1024.0 * kB;
+    else if (key == "VmHWM:" && status >> kB) r.peak = 1024.0 * kB;
+  }
+  return r;
 }
 
 void BM_FlowStep(benchmark::State& state) {
   const long config = state.range(1);
-  const double before = resident_bytes();
+  // the peak above what was resident before: the resident size after the first step moved with where
+  // malloc put the set-up's temporaries (608 against 907 B a particle for the same process peak)
+  const double before = resident_bytes().now;
   auto solver = std::make_unique<Solver<2>>(make_setup(dam_break(state.range(0), config)));
   solver->step();  // every buffer allocated
-  const double memory = resident_bytes() - before;
   for (auto _ : state) solver->step();
+  const double memory = resident_bytes().peak - before;
   const double n = static_cast<double>(solver->particles().size());
   state.counters["particles"] = n;
   state.counters["bytes_per_particle"] = memory / n;
