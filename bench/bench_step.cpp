@@ -13,7 +13,6 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <unistd.h>
 #include <algorithm>
 #include <cstdint>
 #include <memory>

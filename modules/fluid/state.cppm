@@ -5,7 +5,6 @@ module;
 #include <cstddef>
 #include <cstdint>
 #include <span>
-#include <type_traits>
 #include <utility>
 #include <vector>
 export module rime.fluid:state;
