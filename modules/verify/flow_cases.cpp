@@ -16,8 +16,6 @@ import rime.cases;
 namespace rime {
 
 namespace {
-std::string fmt_num(double v) { std::ostringstream s; s << v; return s.str(); }
-
 // Rows of a CSV whose comment lines start with '#', after its header line.
 std::vector<std::vector<double>> read_csv(const std::string& path) {
   std::ifstream in(path);

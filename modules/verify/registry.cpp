@@ -9,7 +9,7 @@ module rime.verify;
 namespace rime {
 
 std::vector<std::string> verification_names() {
-  return {"hydrostatic", "laplace", "oscillation", "contact-angle", "momentum", "dambreak", "no-penetration",
+  return {"hydrostatic", "laplace", "oscillation", "contact-angle", "contact-line-force", "film-at-rest", "momentum", "dambreak", "no-penetration",
           "time-order", "contact-temperature", "slab", "stefan1", "stefan2", "energy", "latent-plateau", "heat-schemes"};
 }
 
@@ -22,6 +22,10 @@ std::vector<Verification> run_verification(const std::string& name, double scale
     return {verify_contact_angle({.cells = cells(20), .theta_deg = 60.0}), verify_contact_angle({.cells = cells(20), .theta_deg = 90.0}),
             verify_contact_angle({.cells = cells(20), .theta_deg = 120.0}),
             verify_contact_angle({.cells = cells(20), .theta_deg = 90.0, .wetting = WettingModel::paper})};
+  if (name == "contact-line-force")
+    return {verify_contact_line_force({.theta_deg = 60.0}), verify_contact_line_force({.theta_deg = 90.0}),
+            verify_contact_line_force({.theta_deg = 120.0})};
+  if (name == "film-at-rest") return {verify_film_at_rest({.layers = 2}), verify_film_at_rest({.layers = 4})};
   if (name == "momentum")
     return {verify_momentum({.cells = cells(15)}), verify_momentum({.cells = cells(15), .surface_tension = true}),
             verify_momentum({.cells = cells(15), .kernel_correction = false, .surface_tension = true})};

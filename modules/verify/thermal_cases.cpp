@@ -13,7 +13,6 @@ module rime.verify;
 namespace rime {
 
 namespace {
-std::string num(double v) { std::ostringstream s; s << v; return s.str(); }
 
 // The strip is periodic across its 16 columns, so every particle has a full lateral support and the
 // problem is exactly 1-D.
@@ -77,7 +76,7 @@ Verification verify_contact_temperature(const ContactTemperatureParams& p) {
   // the paper's arithmetic form is reported against the same reference, not judged
   return {std::string("contact-temperature-") + p.metal + (p.harmonic ? "" : "-arithmetic"), "interface temperature, C", Ti,
           expected, std::abs(Ti - expected) / (T1 - T2), 0.01,
-          "water 80 C on " + p.metal + " 20 C, dx = 1e-5 m, t = " + num(t_end) + " s, " + std::to_string(metal_layers) +
+          "water 80 C on " + p.metal + " 20 C, dx = 1e-5 m, t = " + fmt_num(t_end) + " s, " + std::to_string(metal_layers) +
               " metal layers; error relative to T1 - T2" + (p.harmonic ? "" : " (paper's form: reported, not judged)"),
           p.harmonic};
 }
@@ -97,7 +96,7 @@ Verification verify_slab(const SlabParams& p) {
       worst = std::max(worst, std::abs(T[k] - erf_profile((k + 0.5) * dx, s.t, alpha, T0, Ts)) / (T0 - Ts));
   }
   return {"slab", "max |T - erf solution| / (T0 - Ts) over the lower half", worst, 0.0, worst, 0.01,
-          "ice strip, " + std::to_string(p.cells) + " layers of 1e-4 m, t = " + num(t_end) + " s"};
+          "ice strip, " + std::to_string(p.cells) + " layers of 1e-4 m, t = " + fmt_num(t_end) + " s"};
 }
 
 Verification verify_stefan(const StefanParams& p) {
@@ -124,8 +123,8 @@ Verification verify_stefan(const StefanParams& p) {
     ++samples;
   }
   return {std::string(one_phase ? "stefan1" : "stefan2") + suffix(p.scheme), "freezing-front position, worst relative error", worst, 0.0, worst, 0.03,
-          "wall " + num(p.T_wall) + " C, liquid " + num(T_start) + " C, lambda = " + num(lambda) + ", " +
-              std::to_string(p.cells) + " layers of 1e-4 m, " + std::to_string(samples) + " samples to t = " + num(t_end) + " s"};
+          "wall " + fmt_num(p.T_wall) + " C, liquid " + fmt_num(T_start) + " C, lambda = " + fmt_num(lambda) + ", " +
+              std::to_string(p.cells) + " layers of 1e-4 m, " + std::to_string(samples) + " samples to t = " + fmt_num(t_end) + " s"};
 }
 
 std::vector<Verification> verify_energy(int cells, HeatScheme scheme) {

@@ -3,6 +3,7 @@
 // takes its parameters and returns what it measured against what theory or experiment expects.
 module;
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 export module rime.verify;
@@ -50,6 +51,14 @@ struct ContactAngleParams {
   WettingModel wetting = WettingModel::contact_angle_normal;
 };
 Verification verify_contact_angle(const ContactAngleParams& = {});
+
+// 4b. The wetting model on a lamella: the horizontal surface force on the half of a flat film at rest
+// against the spreading coefficient sigma (cos theta - 1), and a thin periodic film with velocity noise
+// that must stay at rest. The film's shape is given in spacings (dx = 1e-4 m).
+struct ContactLineForceParams { double theta_deg = 90.0; int layers = 16; int columns = 40; };
+Verification verify_contact_line_force(const ContactLineForceParams& = {});
+struct FilmAtRestParams { int layers = 2; double theta_deg = 60.0; double t_end = 5e-3; };
+Verification verify_film_at_rest(const FilmAtRestParams& = {});
 
 // 5. Linear momentum of a free drop with surface tension and a random velocity field.
 struct MomentumParams { double radius = 1e-3; int cells = 15; double t_end = 2e-3; bool kernel_correction = true; bool surface_tension = false; };
@@ -109,4 +118,13 @@ std::vector<std::string> verification_names();
 std::vector<Verification> run_verification(const std::string& name, double resolution_scale = 1.0,
                                            const std::string& data_dir = "data");
 
+}  // namespace rime
+
+namespace rime {
+// A number as the notes print it (shortest of %g): shared by the verification units, not exported.
+inline std::string fmt_num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 }  // namespace rime
