@@ -32,8 +32,20 @@ struct Observables {
 
 inline bool in_droplet(Kind k) { return k != Kind::wall; }
 
+// How far the wall reaches from the axis along each lateral axis, m (its particles' half spacing
+// included); infinite where there are no wall particles.
+template <int D> Vec<D> wall_reach(const Particles<D>& P, const Vec<D>& axis, double dx) {
+  Vec<D> reach = Vec<D>::Constant(-std::numeric_limits<double>::infinity());
+  bool any = false;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == Kind::wall) { reach = reach.cwiseMax((P.x[i] - axis).cwiseAbs()); any = true; }
+  return any ? Vec<D>(reach.array() + 0.5 * dx) : Vec<D>::Constant(std::numeric_limits<double>::infinity());
+}
+
 // A droplet particle is in the contact layer when its centre is within one spacing of the wall top
-// (the first lattice layer sits at dx/2). Widths count the particle's own half spacing.
+// (the first lattice layer sits at dx/2) and it is over the wall: one that runs off the wall's edge
+// and falls past it does not wet it (at 1 m/s, R/dx = 12, flowed to 12.5 R/U, it read 12 R_d on a
+// wall 10 R_d wide). Widths count the particle's own half spacing.
 // `detached` (optional): droplet particles that splashed off; they are left out of the frozen fraction.
 template <int D>
 Observables observe(const Particles<D>& P, const Reference<D>& ref, double dx, const std::vector<std::uint8_t>* detached = nullptr) {
@@ -42,6 +54,13 @@ Observables observe(const Particles<D>& P, const Reference<D>& ref, double dx, c
   double top = -std::numeric_limits<double>::max(), mass = 0.0, frozen = 0.0, Tsum = 0.0;
   double wetted = 0.0, extent = 0.0;
   std::size_t layer = 0;
+  const Vec<D> reach = wall_reach(P, ref.axis, dx);
+  const auto over_wall = [&](const Vec<D>& x) {
+    const Vec<D> d = (x - ref.axis).cwiseAbs();
+    for (int k = 0; k < D - 1; ++k)
+      if (d[k] > reach[k]) return false;
+    return true;
+  };
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (!P.T_held[i]) o.internal_energy += P.m_th[i] * P.e[i];
     if (!in_droplet(P.kind[i])) continue;
@@ -49,7 +68,7 @@ Observables observe(const Particles<D>& P, const Reference<D>& ref, double dx, c
     const double z = P.x[i][D - 1] - ref.wall_top;
     extent = std::max(extent, lateral);
     top = std::max(top, z + 0.5 * dx);
-    if (z < dx) { wetted = std::max(wetted, lateral); Tsum += P.T[i]; ++layer; }
+    if (z < dx && over_wall(P.x[i])) { wetted = std::max(wetted, lateral); Tsum += P.T[i]; ++layer; }
     if (detached && (*detached)[i]) { o.detached_fraction += P.m[i]; continue; }
     mass += P.m[i];
     frozen += P.m[i] * (1.0 - P.phi[i]);
