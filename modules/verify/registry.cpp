@@ -22,6 +22,7 @@ std::vector<Verification> run_verification(const std::string& name, double scale
     return {verify_contact_angle({.cells = cells(20), .theta_deg = 60.0}), verify_contact_angle({.cells = cells(20), .theta_deg = 90.0}),
             verify_contact_angle({.cells = cells(20), .theta_deg = 120.0}),
             verify_contact_angle({.cells = cells(20), .theta_deg = 90.0, .wetting = WettingModel::paper})};
+  // the film cases are set in spacings (their thickness in spacings is what they test): no scale
   if (name == "contact-line-force")
     return {verify_contact_line_force({.theta_deg = 60.0}), verify_contact_line_force({.theta_deg = 90.0}),
             verify_contact_line_force({.theta_deg = 120.0})};
