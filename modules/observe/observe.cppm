@@ -46,15 +46,16 @@ template <int D> Vec<D> wall_reach(const Particles<D>& P, const Vec<D>& axis, do
 // (the first lattice layer sits at dx/2) and it is over the wall: one that runs off the wall's edge
 // and falls past it does not wet it (at 1 m/s, R/dx = 12, flowed to 12.5 R/U, it read 12 R_d on a
 // wall 10 R_d wide). Widths count the particle's own half spacing.
+// `reach`: wall_reach of P (the stepper takes it once: walls do not move).
 // `detached` (optional): droplet particles that splashed off; they are left out of the frozen fraction.
 template <int D>
-Observables observe(const Particles<D>& P, const Reference<D>& ref, double dx, const std::vector<std::uint8_t>* detached = nullptr) {
+Observables observe(const Particles<D>& P, const Reference<D>& ref, double dx, const Vec<D>& reach,
+                    const std::vector<std::uint8_t>* detached = nullptr) {
   Observables o;
   const double R = ref.droplet_radius > 0.0 ? ref.droplet_radius : 1.0;
   double top = -std::numeric_limits<double>::max(), mass = 0.0, frozen = 0.0, Tsum = 0.0;
   double wetted = 0.0, extent = 0.0;
   std::size_t layer = 0;
-  const Vec<D> reach = wall_reach(P, ref.axis, dx);
   const auto over_wall = [&](const Vec<D>& x) {
     const Vec<D> d = (x - ref.axis).cwiseAbs();
     for (int k = 0; k < D - 1; ++k)
@@ -81,6 +82,12 @@ Observables observe(const Particles<D>& P, const Reference<D>& ref, double dx, c
   o.detached_fraction = mass + o.detached_fraction > 0.0 ? o.detached_fraction / (mass + o.detached_fraction) : 0.0;
   if (layer) o.bottom_temperature = Tsum / static_cast<double>(layer);
   return o;
+}
+
+// The same, with the wall's reach taken from P.
+template <int D>
+Observables observe(const Particles<D>& P, const Reference<D>& ref, double dx, const std::vector<std::uint8_t>* detached = nullptr) {
+  return observe(P, ref, dx, wall_reach(P, ref.axis, dx), detached);
 }
 
 // -sum m g . x over the droplet's particles, J (J/m in 2-D).

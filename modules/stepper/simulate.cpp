@@ -85,7 +85,8 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
   Snapshot<D> snap;
   const bool any_wall = std::any_of(P.kind.begin(), P.kind.end(), [](Kind k) { return k == Kind::wall; });
   const bool heat_stage = o.heat_stage && c.model.heat;
-  auto observed = [&] { return observe(P, c.reference, c.dx, st.detached.empty() ? nullptr : &st.detached); };
+  const Vec<D> reach = wall_reach(P, c.reference.axis, c.dx);
+  auto observed = [&] { return observe(P, c.reference, c.dx, reach, st.detached.empty() ? nullptr : &st.detached); };
   // `obs`: the observers of the current state if the loop has them already
   auto fill = [&](const Observables& obs) {
     snap.t = solver.time(); snap.dt = solver.dt(); snap.step = solver.steps(); snap.stage = st.stage;

@@ -36,27 +36,21 @@ TEST_CASE("a drop on the wall settles to the requested static contact angle", "[
   for (const auto& v : run_verification("contact-angle")) check(v);
 }
 
-namespace {
-void check_named(const std::string& case_name, bool want) {
-  for (const auto& v : run_verification(case_name))
-    if ((v.name.ends_with("-120") || v.name.ends_with("-4dx")) == want) check(v);
-}
-}  // namespace
-
 // The film's end is pulled in by sigma (1 - cos theta) at every angle. Measured (16 x 80 spacings):
 // 2.02 / 1.26 / 1.00 times that at 60 / 90 / 120 degrees; the 60 and 90 degree cases are known to fail.
 TEST_CASE("the surface force on a film's end is sigma (cos theta - 1) at 120 degrees", "[fluid][verification][wetting]") {
-  check_named("contact-line-force", true);
+  check(verify_contact_line_force({.theta_deg = 120.0}));
 }
 TEST_CASE("the surface force on a film's end is sigma (cos theta - 1) at 60 and 90 degrees", "[fluid][verification][wetting][!mayfail]") {
-  check_named("contact-line-force", false);
+  check(verify_contact_line_force({.theta_deg = 60.0}));
+  check(verify_contact_line_force({.theta_deg = 90.0}));
 }
 
 // A film thinner than the band where normals are turned to the contact angle (about 2h) has a flat top
 // whose normals get the contact angle with a lateral direction set by lattice noise: its kinetic
 // energy grows (2 spacings: x93 in 5 ms) where a 4-spacing film damps the same noise.
-TEST_CASE("a film 4 spacings thick stays at rest", "[fluid][verification][wetting]") { check_named("film-at-rest", true); }
-TEST_CASE("a film 2 spacings thick stays at rest", "[fluid][verification][wetting][!mayfail]") { check_named("film-at-rest", false); }
+TEST_CASE("a film 4 spacings thick stays at rest", "[fluid][verification][wetting]") { check(verify_film_at_rest({.layers = 4})); }
+TEST_CASE("a film 2 spacings thick stays at rest", "[fluid][verification][wetting][!mayfail]") { check(verify_film_at_rest({.layers = 2})); }
 
 TEST_CASE("linear momentum is conserved to round-off without surface tension", "[fluid][verification]") {
   for (const auto& v : run_verification("momentum")) check(v);
