@@ -27,6 +27,7 @@ void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
   c->add_option("--every", r.every, "field snapshot interval in the flow stage, s")->check(CLI::Range(1e-7, 1.0));
   c->add_option("--out", r.out, "output directory");
   c->add_flag("--quiet", r.quiet, "no progress lines");
+  c->add_flag("--flow-only", r.flow_only, "no heat transfer or freezing: the run ends at --flow-until (default 4 R/U)");
   c->add_flag("--physical-ice", r.physical_ice, "ice keeps its own conductivity (the paper's eq. 31-33 correction off)");
   c->add_option("--particle-shifting", r.particle_shifting, "A of Lind's particle shifting (0: off, the paper's model)")->check(CLI::Range(0.0, 6.0));
 }

@@ -50,6 +50,7 @@ DropletImpact impact_from(const RunArgs& a) {
   if (a.weber > 0.0) d.sigma = water().rho * d.speed * d.speed * 2.0 * d.radius / a.weber;
   if (!a.case_file.empty()) apply_case_file(a.case_file, d);
   if (a.physical_ice) d.ice.enabled = false;
+  if (a.flow_only) d.heat = false;
   if (a.particle_shifting >= 0.0) d.particle_shifting = a.particle_shifting;
   return d;
 }
@@ -71,6 +72,7 @@ template <int D> RunSummary run_case_in(const RunArgs& a, const DropletImpact& d
   const Case<D> c = droplet_on_wall<D>(d);
   RunOptions o = impact_run(d, a.t_end);
   if (a.flow_until > 0.0) o.flow_until = a.flow_until;
+  if (a.flow_only) { o.heat_stage = false; o.t_end = o.flow_until; }
   const std::string checkpoint_path = a.out + "/checkpoint.h5";
   std::optional<Checkpoint<D>> resume;
   std::unique_ptr<RunWriter<D>> writer;
@@ -115,7 +117,7 @@ template <int D> RunSummary run_case_in(const RunArgs& a, const DropletImpact& d
     r.particles = static_cast<long>(s.x.size());
     r.final_frozen = s.obs.frozen_fraction;
     r.icing_time = s.obs.icing_time;
-    const bool last = s.obs.frozen_fraction >= o.stop_frozen_fraction || s.t >= a.t_end;
+    const bool last = s.obs.frozen_fraction >= o.stop_frozen_fraction || s.t >= o.t_end;
     const auto& times = s.solver->times();
     const double solver_times[] = {times.neighbours, times.wall_sweep, times.colour_sweep, times.normal_sweep,
                                    times.rates_sweep, times.update, times.heat_solve};
@@ -212,7 +214,9 @@ int run(const RunArgs& a) {
   fmt::print("\nsummary\n");
   fmt::print("  beta_max (wetted R/R_d)      {:.3f}\n", r.beta_max);
   fmt::print("  max lateral extent / R_d     {:.3f}\n", r.extent_max);
-  fmt::print("  icing time                   {}\n", std::isnan(r.icing_time) ? std::string("not reached") : fmt::format("{:.4f} s", r.icing_time));
+  const std::string icing = a.flow_only ? std::string("none (--flow-only)")
+                           : std::isnan(r.icing_time) ? std::string("not reached") : fmt::format("{:.4f} s", r.icing_time);
+  fmt::print("  icing time                   {}\n", icing);
   fmt::print("  frozen fraction at the end   {:.4f}\n", r.final_frozen);
   fmt::print("  steps                        {}\n", r.steps);
   fmt::print("  particles                    {}\n", r.particles);

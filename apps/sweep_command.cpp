@@ -109,7 +109,8 @@ int sweep(const SweepArgs& a) {
   work();
   for (auto& t : pool) t.join();
 
-  Series beta{"rime (2-D), wetted R/R_d", {}, {}}, icing{"rime (2-D)", {}, {}};
+  const std::string model = a.base.dimensions == 3 ? "rime (3-D)" : "rime (2-D)";
+  Series beta{model + (a.base.dimensions == 3 ? ", wetted D/D_0" : ", wetted R/R_d"), {}, {}}, icing{model, {}, {}};
   for (std::size_t k = 0; k < n; ++k) {
     const RunSummary& s = results[k];
     const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -46,6 +46,12 @@ if(RIME_BUILD_APPS)
   set_tests_properties(app_run_3d PROPERTIES LABELS "app" TIMEOUT 300)
 endif()
 
+# A spreading study without heat (--flow-only) ends with the flow stage.
+if(RIME_BUILD_APPS)
+  add_test(NAME app_run_flow_only COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/run_flow_only.sh $<TARGET_FILE:rime_app> ${CMAKE_CURRENT_BINARY_DIR}/run_flow_only)
+  set_tests_properties(app_run_flow_only PROPERTIES LABELS "app" TIMEOUT 120)
+endif()
+
 # libFuzzer on the case-file parser (asan preset: the whole library carries -fsanitize=fuzzer-no-link),
 # seeded from the shipped cases, for a bounded time.
 if(RIME_BUILD_FUZZ AND RIME_BUILD_APPS)

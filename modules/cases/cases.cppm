@@ -26,7 +26,9 @@ struct DropletImpact {
   double viscosity = 1.0e-3;        // mu of the liquid, Pa s
   double sound_speed = 0.0;         // m/s; 0: the default rule (default_sound_speed)
   int cells = 20;                   // R_d / dx
-  double wall_width = 20.0;         // in R_d (2-D drops spread past 6 R_d at 2 m/s)
+  // in R_d; 0: default_wall_width(D), 20 in 2-D (its lamellae spread past 6 R_d at 2 m/s), 9 in 3-D
+  // (the correlations' largest D_max/D_0 at 2 m/s is 4.05, and a wider slab costs particles as width^2)
+  double wall_width = 0.0;
   int wall_layers = 0;              // 0: enough for a full kernel support
   double gap = 1.0;                 // initial gap between droplet and wall, in dx (0: touching)
   double artificial_stress = 0.0;   // epsilon of Monaghan's artificial stress (ModelOptions), 0: the paper's model
@@ -38,6 +40,8 @@ struct DropletImpact {
   IceConductivityCorrection ice{};
 };
 
+constexpr double default_wall_width(int D) { return D == 3 ? 9.0 : 20.0; }
+
 // A droplet of radius R_d one spacing above a wall slab whose top face is z = 0, moving down at `speed`.
 template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   require(d.radius > 0.0 && std::isfinite(d.radius), "droplet radius", d.radius, "> 0 m");
@@ -45,7 +49,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   require(d.cells >= 4 && d.cells <= 400, "cells across the droplet radius (R/dx)", d.cells, "[4, 400]");
   require(d.droplet_temperature > -273.15, "droplet temperature", d.droplet_temperature, "> -273.15 C");
   require(d.wall_temperature > -273.15, "wall temperature", d.wall_temperature, "> -273.15 C");
-  require(d.wall_width >= 2.0, "wall width", d.wall_width, ">= 2 droplet radii");
+  require(d.wall_width == 0.0 || d.wall_width >= 2.0, "wall width", d.wall_width, ">= 2 droplet radii (0: the default)");
   require(d.gap >= 0.0 && d.gap <= 100.0, "gap", d.gap, "[0, 100] dx");
   // 1.0 was unstable at R/dx = 20 (2 m/s); 0.5 prevents the impact's clusters
   require(d.artificial_stress >= 0.0 && d.artificial_stress <= 0.8, "artificial stress epsilon", d.artificial_stress, "[0, 0.8]");
@@ -64,7 +68,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   c.sound_speed = d.sound_speed;  // 0: twice the default rule, set below once the bodies are in
   const int layers = d.wall_layers > 0 ? d.wall_layers : wall_layers(Gaussian<D>{c.model.h_over_dx * c.dx}.support(), c.dx);
   Body<D> drop{Ball<D>{up<D>() * (d.radius + d.gap * c.dx), d.radius}, Kind::fluid, 0, up<D>() * -d.speed, d.droplet_temperature};
-  Body<D> wall{wall_slab<D>(d.wall_width * d.radius, 0.0, layers, c.dx), Kind::wall, 1, Vec<D>::Zero(), d.wall_temperature,
+  Body<D> wall{wall_slab<D>((d.wall_width > 0.0 ? d.wall_width : default_wall_width(D)) * d.radius, 0.0, layers, c.dx), Kind::wall, 1, Vec<D>::Zero(), d.wall_temperature,
                d.wall_model == WallModel::isothermal ? Thermal::held : Thermal::far_layer_held};
   c.bodies = {drop, wall};
   c.reference = {Vec<D>::Zero(), d.radius, 0.0, d.speed};
