@@ -23,8 +23,13 @@ template <int D> struct WallWetting {
 // particle counts as liquid in the colour, and the unit normal of a liquid particle next to a wall is
 // turned to meet it at the static contact angle: nhat_out = n_w cos(theta) + t sin(theta), n_w the wall
 // normal (out of the wall) and t the wall tangent pointing away from the liquid.
+// Where the surface is nearly parallel to the wall (a film's flat top), t is the direction of the normal's
+// lateral part, lattice noise of size |t|: turning by it throws a film thinner than 2h about (`film-at-rest`).
+// So the turn is blended in by w = clamp((|t| - t_0) / t_ramp, 0, 1): no turn on a flat top, the full
+// turn wherever the surface leans more than 5 degrees.
 template <int D> struct ContactAngleNormal {
   double theta_rad;
+  double t_0 = 0.0, t_ramp = 0.0;  // 0, 0: the full turn wherever t != 0
   // nhat points into the liquid (eq. 20); the returned normal does too.
   Vec<D> operator()(const Vec<D>& nhat, const Vec<D>& n_w) const {
     const Vec<D> out = -nhat;
@@ -32,7 +37,11 @@ template <int D> struct ContactAngleNormal {
     const double a = t.norm();
     if (a < 1e-9) return nhat;
     t /= a;
-    return -(n_w * std::cos(theta_rad) + t * std::sin(theta_rad));
+    const Vec<D> turned = -(n_w * std::cos(theta_rad) + t * std::sin(theta_rad));
+    const double w = t_ramp > 0.0 ? std::clamp((a - t_0) / t_ramp, 0.0, 1.0) : 1.0;
+    if (w >= 1.0) return turned;
+    const Vec<D> blend = nhat * (1.0 - w) + turned * w;
+    return blend / blend.norm();
   }
 };
 

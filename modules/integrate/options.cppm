@@ -45,6 +45,9 @@ struct ModelOptions {
   double normal_threshold = 0.05;    // eq. 21's epsilon in |n| > epsilon/h (paper: 0.01; see ColourGradient)
   InterfaceConductance interface = InterfaceConductance::harmonic;
   WettingModel wetting = WettingModel::contact_angle_normal;
+  // ContactAngleNormal's blend: no turn where the normal's lateral part |t| is below turn_start, the
+  // full turn from turn_start + turn_ramp on (0, 0: the full turn everywhere, the earlier model)
+  double turn_start = 0.02, turn_ramp = 0.06;
   IceConductivityCorrection ice{};
   bool heat = true;                  // energy equation on
   bool work_terms = true;            // pressure work and viscous heating of eq. 6

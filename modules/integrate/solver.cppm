@@ -302,7 +302,7 @@ template <int D> template <class Pairs> void Solver<D>::normal_sweep(const Pairs
   const auto c = context();
   const double h = S_.constants.h;
   const bool turn = S_.options.wetting == WettingModel::contact_angle_normal;
-  const ContactAngleNormal<D> contact{S_.contact_angle_deg * pi / 180.0};
+  const ContactAngleNormal<D> contact{S_.contact_angle_deg * pi / 180.0, S_.options.turn_start, S_.options.turn_ramp};
   for_each_particle(P_.size(), [&](std::size_t i) {
     Vec<D> n = Vec<D>::Zero();
     if (P_.kind[i] == Kind::fluid)

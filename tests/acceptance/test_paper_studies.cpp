@@ -124,6 +124,7 @@ TEST_CASE("Hu et al.: particle shifting keeps the impact's liquid particles apar
 // Known to fail at R/dx = 8 since the impact sound speed is 20 U (4.61 at 1 m/s, 4.55 at 2 m/s; at 10 U it
 // held, 4.41 against 7.12, but liquid crossed the wall at R/dx = 16-20): up to the heat stage at 4 R/U
 // the spreading is still in its inertial, self-similar phase, R(t)/R_d = f(t U / R_d), whatever U.
+// With the blended contact-angle turn it passes, 4.50 against 4.58, by less than the measure's noise.
 TEST_CASE("Hu et al.: spreading rises with impact speed", "[acceptance][paper][!mayfail]") {
   const Outcome &slow = hu_slow(), &fast = hu_fast();
   INFO("beta_max " << slow.beta_max << " at 1 m/s, " << fast.beta_max << " at 2 m/s");
@@ -181,7 +182,9 @@ TEST_CASE("Chen et al.: freezing starts in the bottom layer", "[acceptance][pape
   CHECK(r.first_frozen_height < 1e-3 / 8);  // in the contact layer (its centre sits at dx/2)
 }
 
-// Known to fail at R/dx = 8: the first ice forms at about 40 % of the contact half-width, not at its edge.
+// Known to fail: the first ice formed at about 40 % of the contact half-width at R/dx = 8. With the blended
+// contact-angle turn it passes there (3.37 mm from the axis, the wetted half-width 2.30 mm: a particle
+// beyond the contact line), but a probe at R/dx = 16 puts it at 0.13 of the half-width.
 TEST_CASE("Chen et al.: in the bottom layer freezing starts at the edge", "[acceptance][paper][!mayfail]") {
   const Outcome r = chen();
   INFO("first ice at lateral " << r.first_frozen_lateral << " m of a contact half-width " << r.bottom_layer_width << " m");

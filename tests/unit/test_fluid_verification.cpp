@@ -46,11 +46,12 @@ TEST_CASE("the surface force on a film's end is sigma (cos theta - 1) at 60 and 
   check(verify_contact_line_force({.theta_deg = 90.0}));
 }
 
-// A film thinner than the band where normals are turned to the contact angle (about 2h) has a flat top
-// whose normals get the contact angle with a lateral direction set by lattice noise: its kinetic
-// energy grows (2 spacings: x93 in 5 ms) where a 4-spacing film damps the same noise.
+// A film thinner than the band where normals are turned to the contact angle (about 2h): with the turn
+// everywhere its flat top's normals got the contact angle with a lateral direction set by lattice noise
+// and its kinetic energy grew (2 spacings: x93 in 5 ms); the blend of ContactAngleNormal keeps the flat
+// top unturned (measured: 1.9e-4 at 2 spacings, 1.1e-3 at 4).
 TEST_CASE("a film 4 spacings thick stays at rest", "[fluid][verification][wetting]") { check(verify_film_at_rest({.layers = 4})); }
-TEST_CASE("a film 2 spacings thick stays at rest", "[fluid][verification][wetting][!mayfail]") { check(verify_film_at_rest({.layers = 2})); }
+TEST_CASE("a film 2 spacings thick stays at rest", "[fluid][verification][wetting]") { check(verify_film_at_rest({.layers = 2})); }
 
 TEST_CASE("linear momentum is conserved to round-off without surface tension", "[fluid][verification]") {
   for (const auto& v : run_verification("momentum")) check(v);

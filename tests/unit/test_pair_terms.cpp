@@ -112,3 +112,26 @@ TEST_CASE("particle shifting moves a particle away from a close neighbour, along
     CHECK(shifting.velocity(two.context(), 0, s).isZero());
   }
 }
+
+// Wall normal n_w = +y; the liquid normal points into the liquid (-y on a film's top).
+TEST_CASE("the contact-angle normal is turned only where the surface leans on the wall", "[unit][fluid][wetting]") {
+  const double theta = 60.0 * pi / 180.0;
+  const ContactAngleNormal<2> blended{theta, 0.02, 0.06}, full{theta};
+  const Vec<2> n_w(0.0, 1.0);
+  auto leaning = [](double t) { return Vec<2>(-t, -std::sqrt(1.0 - t * t)); };  // lateral part t, outward +x
+  SECTION("a flat top keeps its normal; the full turn gives it the contact angle with a direction set by noise") {
+    const Vec<2> flat = leaning(0.01);
+    CHECK((blended(flat, n_w) - flat).norm() == 0.0);
+    CHECK_THAT(-full(flat, n_w).dot(n_w), WithinRel(std::cos(theta), 1e-12));
+    CHECK(full(flat, n_w)[0] < 0.0);
+    CHECK(full(leaning(-0.01), n_w)[0] > 0.0);  // noise of the other sign: the opposite turn
+  }
+  SECTION("past the ramp the turn is complete, inside it the normal stays a unit vector between the two") {
+    const Vec<2> steep = leaning(0.3);
+    CHECK((blended(steep, n_w) - full(steep, n_w)).norm() < 1e-15);
+    const Vec<2> mid = leaning(0.05), b = blended(mid, n_w);
+    CHECK_THAT(b.norm(), WithinRel(1.0, 1e-12));
+    CHECK(-b.dot(n_w) < -mid.dot(n_w));
+    CHECK(-b.dot(n_w) > -full(mid, n_w).dot(n_w));
+  }
+}
