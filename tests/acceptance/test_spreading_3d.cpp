@@ -49,8 +49,8 @@ SpreadingCorrelations correlations(double speed) {
 }
 }  // namespace
 
-// Measured at R/dx = 8: 2.82 / 2.94 / 3.07 / 2.95 at 1 / 1.4 / 1.7 / 2 m/s (the last two still rising at
-// 6 R/U in a run to 6 R/U; 2 m/s flowed to 8 R/U: 2.95 at 5.1 R/U, then a dip and 3.03 at 8 R/U).
+// Measured at R/dx = 8 (15.5 min for the four on 2 threads): 2.678 / 3.115 / 3.176 / 2.954 at 1 / 1.4 / 1.7 /
+// 2 m/s; it falls from 1.7 to 2 m/s. At 2 m/s the lamella is about 1.2 spacings thick at its maximum.
 TEST_CASE("3-D Hu impact: the first spreading maximum rises with impact speed", "[.][3d][acceptance][!mayfail]") {
   const auto& b = maxima();
   for (std::size_t k = 1; k < b.size(); ++k) {
@@ -60,7 +60,8 @@ TEST_CASE("3-D Hu impact: the first spreading maximum rises with impact speed", 
 }
 
 // Between the lowest and the highest of the correlations (their spread is the uncertainty of the
-// reference: 2.20-3.33 at 1 m/s, 3.11-4.05 at 2 m/s).
+// reference: 2.21-3.33 at 1 m/s, 3.12-4.06 at 2 m/s). Measured: inside at 1, 1.4 and 1.7 m/s, 5.3 % below
+// the lowest (Clanet) at 2 m/s.
 TEST_CASE("3-D Hu impact: the first spreading maximum lies within the correlations' spread", "[.][3d][acceptance][!mayfail]") {
   const auto& b = maxima();
   for (std::size_t k = 0; k < b.size(); ++k) {
