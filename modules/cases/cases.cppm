@@ -68,7 +68,8 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   c.sound_speed = d.sound_speed;  // 0: twice the default rule, set below once the bodies are in
   const int layers = d.wall_layers > 0 ? d.wall_layers : wall_layers(Gaussian<D>{c.model.h_over_dx * c.dx}.support(), c.dx);
   Body<D> drop{Ball<D>{up<D>() * (d.radius + d.gap * c.dx), d.radius}, Kind::fluid, 0, up<D>() * -d.speed, d.droplet_temperature};
-  Body<D> wall{wall_slab<D>((d.wall_width > 0.0 ? d.wall_width : default_wall_width(D)) * d.radius, 0.0, layers, c.dx), Kind::wall, 1, Vec<D>::Zero(), d.wall_temperature,
+  const double wall_width = (d.wall_width > 0.0 ? d.wall_width : default_wall_width(D)) * d.radius;
+  Body<D> wall{wall_slab<D>(wall_width, 0.0, layers, c.dx), Kind::wall, 1, Vec<D>::Zero(), d.wall_temperature,
                d.wall_model == WallModel::isothermal ? Thermal::held : Thermal::far_layer_held};
   c.bodies = {drop, wall};
   c.reference = {Vec<D>::Zero(), d.radius, 0.0, d.speed};
