@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Verification cases 4-8 of the fluid model: contact angle, momentum, dam break, penetration, time order.
+// Verification cases 4-8 of the fluid model: contact angle, momentum, dam break, penetration, early spreading, time order.
 module;
 #include <algorithm>
 #include <cmath>
@@ -159,6 +159,40 @@ Verification verify_no_penetration(const PenetrationParams& p) {
   return {"no-penetration", "lowest liquid particle above the wall's top layer, in dx", (lowest - top_layer) / c.dx, 0.0,
           lowest > top_layer ? 0.0 : 1.0, 0.0,
           fmt_num(p.speed) + " m/s impact, R/dx = " + std::to_string(p.cells) + ", every step to " + fmt_num(p.t_end) + " s"};
+}
+
+namespace {
+// c^2 / (R U t') fitted through the origin over the window, c the observed wetted half-width
+template <int D> double early_spreading_coefficient(const EarlySpreadingParams& p) {
+  DropletImpact d;
+  d.radius = p.radius; d.speed = p.speed; d.cells = p.cells; d.heat = false;
+  d.wall_width = std::ceil(2.0 * std::sqrt(4.0 * p.tau_to) + 1.0);  // the wetted width at tau_to and a radius, in whole R
+  const Case<D> c = droplet_on_wall<D>(d);
+  const double time_scale = p.radius / p.speed, tau_contact = d.gap / p.cells;
+  RunOptions o;
+  o.t_end = (p.tau_to + tau_contact) * time_scale;
+  o.every = 0.01 * time_scale;
+  double c2_tau = 0.0, tau2 = 0.0;
+  for (const auto& s : simulate(c, o)) {
+    const double tau = s.t / time_scale - tau_contact;
+    if (tau < p.tau_from - 1e-9 || tau > p.tau_to + 1e-9) continue;
+    c2_tau += s.obs.spreading * s.obs.spreading * tau;
+    tau2 += tau * tau;
+  }
+  return tau2 > 0.0 ? c2_tau / tau2 : std::numeric_limits<double>::quiet_NaN();
+}
+}  // namespace
+
+Verification verify_early_spreading(const EarlySpreadingParams& p) {
+  require(p.dimension == 2 || p.dimension == 3, "dimension", p.dimension, "2 or 3");
+  require(p.tau_from > 0.0 && p.tau_to > p.tau_from, "tau_to", p.tau_to, "above tau_from > 0");
+  const double k = p.dimension == 2 ? early_spreading_coefficient<2>(p) : early_spreading_coefficient<3>(p);
+  const double wagner = p.dimension == 2 ? 4.0 : 3.0;
+  return {p.dimension == 2 ? "early-spreading" : "early-spreading-3d", "c^2 / (R U t') of the wetted half-width c, fitted", k, wagner,
+          std::abs(std::sqrt(k / wagner) - 1.0), 0.10,
+          fmt_num(p.speed) + " m/s, R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) + ", U t'/R in [" + fmt_num(p.tau_from) +
+              ", " + fmt_num(p.tau_to) + "], Wagner's " + (p.dimension == 2 ? "2-D c^2 = 4 R U t'" : "3-D c^2 = 3 R U t'") +
+              " (error relative on c)"};
 }
 
 Verification verify_time_order(const ConvergenceParams& p) {

@@ -9,8 +9,9 @@ module rime.verify;
 namespace rime {
 
 std::vector<std::string> verification_names() {
-  return {"hydrostatic", "laplace", "oscillation", "contact-angle", "contact-line-force", "film-at-rest", "momentum", "dambreak", "no-penetration",
-          "time-order", "contact-temperature", "slab", "stefan1", "stefan2", "energy", "latent-plateau", "heat-schemes"};
+  return {"hydrostatic", "laplace", "oscillation", "contact-angle", "contact-line-force", "film-at-rest", "momentum", "dambreak",
+          "no-penetration", "early-spreading", "time-order", "contact-temperature", "slab", "stefan1", "stefan2", "energy",
+          "latent-plateau", "heat-schemes"};
 }
 
 std::vector<Verification> run_verification(const std::string& name, double scale, const std::string& data_dir) {
@@ -34,6 +35,9 @@ std::vector<Verification> run_verification(const std::string& name, double scale
     return {verify_dambreak({.cells = cells(20), .data_dir = data_dir}),
             verify_dambreak({.cells = cells(20), .data_dir = data_dir, .peer_matched = true})};
   if (name == "no-penetration") return {verify_no_penetration({.cells = cells(10)})};
+  if (name == "early-spreading")
+    return {verify_early_spreading({.cells = cells(40)}), verify_early_spreading({.cells = cells(40), .speed = 2.0})};
+  if (name == "early-spreading-3d") return {verify_early_spreading({.cells = cells(8), .dimension = 3})};
   if (name == "time-order")
     return {verify_time_order({.cells = cells(10)}), verify_time_order({.cells = cells(10), .integrator = Integrator::verlet}),
             verify_time_order({.cells = cells(10), .integrator = Integrator::verlet, .verlet_joins = 40})};

@@ -74,6 +74,15 @@ Verification verify_dambreak(const DamBreakParams& = {});
 struct PenetrationParams { double radius = 1.3e-3; int cells = 10; double speed = 2.0; double t_end = 1.5e-3; };
 Verification verify_no_penetration(const PenetrationParams& = {});
 
+// 7b. The first instants of an impact (Wagner 1932): the wetted half-width c of a drop hitting the wall at U
+// grows as c^2 = 4 R U t' in 2-D (3 R U t' in 3-D, Riboux & Gordillo 2014), t' from the moment the drop's
+// surface reaches the wall's. Fitted over tau' = U t'/R in [tau_from, tau_to], where c is many spacings
+// and the theory's small-time expansion still holds.
+struct EarlySpreadingParams {
+  double radius = 1.3e-3; int cells = 20; double speed = 1.0; double tau_from = 0.1, tau_to = 0.3; int dimension = 2;
+};
+Verification verify_early_spreading(const EarlySpreadingParams& = {});
+
 // 8. Second-order time integration: the oscillating drop at dt, dt/2, dt/4 against dt/8, by the
 // paper's predictor-corrector or by the Verlet leapfrog (with its first-order joins every `verlet_joins` steps; 0: none).
 struct ConvergenceParams {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The fluid verification cases at the CI resolution; each compares with theory or experiment.
 #include <catch2/catch_test_macros.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 import rime;
@@ -63,6 +64,16 @@ TEST_CASE("the dam-break surge front follows Martin and Moyce (1952)", "[fluid][
 
 TEST_CASE("no liquid particle crosses the wall in a 2 m/s impact", "[fluid][verification]") {
   for (const auto& v : run_verification("no-penetration")) check(v);
+}
+
+// R/dx = 40 (13 s a speed): at 20 the wetted width runs 12.8 % ahead of Wagner's, at 40 7-8 %
+TEST_CASE("the first instants of an impact follow Wagner's c^2 = 4 R U t", "[fluid][verification]") {
+  const auto runs = run_verification("early-spreading");
+  REQUIRE(runs.size() == 2);
+  for (const auto& v : runs) check(v);
+  // inviscid and incompressible at leading order, the wetted width depends on U t / R only
+  INFO(runs[0].describe() << "\n" << runs[1].describe());
+  CHECK(std::abs(runs[1].measured / runs[0].measured - 1.0) < 0.03);
 }
 
 TEST_CASE("the predictor-corrector and the Verlet leapfrog are second order in dt", "[fluid][verification]") {
