@@ -25,6 +25,7 @@ struct RunArgs {
   int dimensions = 2;              // 2 (the paper's setting) or 3
   double t_end = 10.0;             // s (the run stops earlier once frozen)
   double flow_until = 0.0;         // s: the heat stage starts by then (0: impact_run's 4 R_d / U)
+  double flow_times = 0.0;         // > 0: the same in droplet times R_d / U, so a speed sweep flows alike
   double every = 2e-4;             // s between field snapshots during the flow stage
   std::string out = "out";
   bool quiet = false;

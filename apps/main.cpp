@@ -23,11 +23,12 @@ void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
   c->add_option("--resolution", r.resolution, "droplet radius / particle spacing")->check(CLI::Range(4, 400));
   c->add_option("--dimensions", r.dimensions, "2 (the paper's setting) or 3")->check(CLI::IsMember({2, 3}));
   c->add_option("--t-end", r.t_end, "end time, s (a run stops once frozen)")->check(CLI::Range(1e-6, 1e4));
-  c->add_option("--flow-until", r.flow_until, "latest start of the heat stage, s (default 4 R/U)")->check(CLI::Range(0.0, 1e4));
+  auto* until = c->add_option("--flow-until", r.flow_until, "latest start of the heat stage, s (default 4 R/U)")->check(CLI::Range(0.0, 1e4));
+  c->add_option("--flow-times", r.flow_times, "the same in droplet times R/U (default 4)")->check(CLI::Range(0.0, 1e3))->excludes(until);
   c->add_option("--every", r.every, "field snapshot interval in the flow stage, s")->check(CLI::Range(1e-7, 1.0));
   c->add_option("--out", r.out, "output directory");
   c->add_flag("--quiet", r.quiet, "no progress lines");
-  c->add_flag("--flow-only", r.flow_only, "no heat transfer or freezing: the run ends at --flow-until (default 4 R/U)");
+  c->add_flag("--flow-only", r.flow_only, "no heat transfer or freezing: the run ends at --flow-until / --flow-times (default 4 R/U)");
   c->add_flag("--physical-ice", r.physical_ice, "ice keeps its own conductivity (the paper's eq. 31-33 correction off)");
   c->add_option("--particle-shifting", r.particle_shifting, "A of Lind's particle shifting (0: off, the paper's model)")->check(CLI::Range(0.0, 6.0));
 }
@@ -64,7 +65,7 @@ int main(int argc, char** argv) {
 
   rime::app::VerifyArgs verify;
   auto* v = app.add_subcommand("verify", "run the verification cases against theory and experiment");
-  v->add_option("names", verify.names, "cases to run (default: all)");
+  v->add_option("names", verify.names, "cases to run (default: all but the 3-D early-spreading-3d)");
   v->add_option("--scale", verify.scale, "resolution multiplier")->check(CLI::Range(0.25, 16.0));
   v->add_option("--data", verify.data_dir, "reference data directory")->check(CLI::ExistingDirectory);
 

@@ -9,3 +9,10 @@ rm -rf "$out"
 grep -q "icing time *none (--flow-only)" "$out.log"
 # t, frozen_fraction and heat_to_wall of the last row
 awk -F, 'END { exit !($1 >= 0.0026 && $1 < 0.00262 && $7 == 0 && $12 == 0) }' "$out/run.csv"
+# --flow-times gives the flow stage in droplet times R/U: 2 R/U = 1.3 ms at 2 m/s
+rm -rf "$out"
+"$rime" run --case hu --resolution 4 --flow-only --flow-times 2 --quiet --out "$out" > "$out.log"
+awk -F, 'END { exit !($1 >= 0.0013 && $1 < 0.00132) }' "$out/run.csv"
+# ... and is either that or --flow-until, not both
+if "$rime" run --case hu --resolution 4 --flow-only --flow-times 2 --flow-until 0.001 --quiet --out "$out" 2> "$out.err"; then exit 1; fi
+grep -q "excludes" "$out.err"
