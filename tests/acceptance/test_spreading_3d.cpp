@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The Hu impact in 3-D, flow only, against the 3-D maximum-spreading correlations (Pasandideh-Fard,
-// Clanet, Roisman, Laan, Scheller-Bousfield; data/beta_max_correlations_3d.csv). A run takes 4-8 minutes
+// Clanet, Roisman, Laan, Scheller-Bousfield; data/beta_max_correlations_3d.csv), and its first instants
+// against Wagner's theory. A spreading run takes 4-8 minutes
 // on 2 cores, so these are hidden from CI: ./build/default/tests/rime_acceptance "[3d]".
 #include <catch2/catch_test_macros.hpp>
 #include <algorithm>
@@ -72,4 +73,12 @@ TEST_CASE("3-D Hu impact: the first spreading maximum lies within the correlatio
     CHECK(b[k] >= low);
     CHECK(b[k] <= high);
   }
+}
+
+// Measured (fitted over U t'/R in [0.1, 0.3]): 15.2 % ahead of Wagner's at R/dx = 8, 10.4 % at 12 (32 s),
+// 10.9 % at 16 (108 s): it does not come below 10 % with resolution, as the 2-D case does (7-8 % at 40).
+TEST_CASE("3-D Hu impact: the first instants follow Wagner's c^2 = 3 R U t", "[.][3d][acceptance][!mayfail]") {
+  const Verification v = verify_early_spreading({.cells = 12, .dimension = 3});
+  INFO(v.describe());
+  CHECK(v.passed());
 }
