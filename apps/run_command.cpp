@@ -72,7 +72,7 @@ template <int D> RunSummary run_case_in(const RunArgs& a, const DropletImpact& d
   const Case<D> c = droplet_on_wall<D>(d);
   RunOptions o = impact_run(d, a.t_end);
   if (a.flow_until > 0.0) o.flow_until = a.flow_until;
-  if (a.flow_times > 0.0) o.flow_until = a.flow_times * d.radius / std::max(d.speed, 0.1);  // as impact_run's 4 R/U
+  if (a.flow_times > 0.0) o.flow_until = a.flow_times * droplet_time(d);
   if (a.flow_only) { o.heat_stage = false; o.t_end = o.flow_until; }
   const std::string checkpoint_path = a.out + "/checkpoint.h5";
   std::optional<Checkpoint<D>> resume;

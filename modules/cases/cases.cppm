@@ -83,15 +83,20 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   return c;
 }
 
+// The droplet time R_d / U, s (U floored at 0.1 m/s, so a drop set down at rest still has one).
+inline double droplet_time(const DropletImpact& d) { return d.radius / std::max(d.speed, 0.1); }
+
 // How the paper's impact studies are run: to 99.9 % frozen, the heat stage from 4 R_d/U (about the
 // time of maximum spreading of a 3-D drop) or once the kinetic energy has fallen to 1 % of its peak.
-// RunOptions::spreading_hold (start at maximum spreading) is off: with the default wetting model a
-// 2-D lamella at R/dx = 8 keeps spreading to the wall's edge at 1.7 and 2 m/s (beta = 10.2).
+// RunOptions::spreading_hold (start at maximum spreading) is off: a 2-D lamella's contact layer lifts
+// and lands again (R/dx = 8, 2 m/s: 4.56 at 4 R/U, 4.28 at 5, 5.81 at 9), and at R/dx = 20 the 1.4 m/s
+// lamella creeps on to 11 R/U.
+
 inline RunOptions impact_run(const DropletImpact& d, double t_end = 30.0) {
   RunOptions o;
   o.t_end = t_end;
   o.stop_frozen_fraction = 0.999;
-  o.flow_until = 4.0 * d.radius / std::max(d.speed, 0.1);
+  o.flow_until = 4.0 * droplet_time(d);
   o.settle_fraction = 0.01;
   return o;
 }
