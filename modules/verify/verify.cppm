@@ -77,7 +77,8 @@ Verification verify_no_penetration(const PenetrationParams& = {});
 // 7b. The first instants of an impact (Wagner 1932): the wetted half-width c of a drop hitting the wall at U
 // grows as c^2 = 4 R U t' in 2-D (3 R U t' in 3-D, Riboux & Gordillo 2014), t' from the moment the drop's
 // surface reaches the wall's. Fitted over tau' = U t'/R in [tau_from, tau_to], where c is many spacings
-// and the theory's small-time expansion still holds.
+// and the theory's small-time expansion still holds. c is the observer's `spreading`, which takes in the
+// ejecta sheet ahead of Wagner's turnover point: not converged (README, Limitations).
 struct EarlySpreadingParams {
   double radius = 1.3e-3; int cells = 20; double speed = 1.0; double tau_from = 0.1, tau_to = 0.3; int dimension = 2;
 };

@@ -66,7 +66,8 @@ TEST_CASE("no liquid particle crosses the wall in a 2 m/s impact", "[fluid][veri
   for (const auto& v : run_verification("no-penetration")) check(v);
 }
 
-// R/dx = 40 (13 s a speed): at 20 the wetted width runs 12.8 % ahead of Wagner's, at 40 7-8 %
+// R/dx = 40 (13 s a speed): 7-8 % ahead of Wagner's; at 10 / 20 / 80 13.9 / 12.8 / 17.7 % (1 m/s), not
+// converged: the finer lattice resolves the ejecta sheet ahead of the turnover point (README, Limitations)
 TEST_CASE("the first instants of an impact follow Wagner's c^2 = 4 R U t", "[fluid][verification]") {
   const auto runs = run_verification("early-spreading");
   REQUIRE(runs.size() == 2);
