@@ -91,7 +91,6 @@ inline double droplet_time(const DropletImpact& d) { return d.radius / std::max(
 // RunOptions::spreading_hold (start at maximum spreading) is off: a 2-D lamella's contact layer lifts
 // and lands again (R/dx = 8, 2 m/s: 4.56 at 4 R/U, 4.28 at 5, 5.81 at 9), and at R/dx = 20 the 1.4 m/s
 // lamella creeps on to 11 R/U.
-
 inline RunOptions impact_run(const DropletImpact& d, double t_end = 30.0) {
   RunOptions o;
   o.t_end = t_end;

@@ -168,7 +168,7 @@ template <int D> double early_spreading_coefficient(const EarlySpreadingParams& 
   d.radius = p.radius; d.speed = p.speed; d.cells = p.cells; d.heat = false;
   d.wall_width = std::ceil(2.0 * std::sqrt(4.0 * p.tau_to) + 1.0);  // the wetted width at tau_to and a radius, in whole R
   const Case<D> c = droplet_on_wall<D>(d);
-  const double time_scale = p.radius / p.speed, tau_contact = d.gap / p.cells;
+  const double time_scale = droplet_time(d), tau_contact = d.gap / p.cells;
   RunOptions o;
   o.t_end = (p.tau_to + tau_contact) * time_scale;
   o.every = 0.01 * time_scale;
@@ -185,6 +185,7 @@ template <int D> double early_spreading_coefficient(const EarlySpreadingParams& 
 
 Verification verify_early_spreading(const EarlySpreadingParams& p) {
   require(p.dimension == 2 || p.dimension == 3, "dimension", p.dimension, "2 or 3");
+  require(p.speed > 0.0, "speed", p.speed, "> 0 m/s (Wagner's theory is for an impact)");
   require(p.tau_from > 0.0 && p.tau_to > p.tau_from, "tau_to", p.tau_to, "above tau_from > 0");
   const double k = p.dimension == 2 ? early_spreading_coefficient<2>(p) : early_spreading_coefficient<3>(p);
   const double wagner = p.dimension == 2 ? 4.0 : 3.0;

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The Hu impact in 3-D, flow only, against the 3-D maximum-spreading correlations (Pasandideh-Fard,
 // Clanet, Roisman, Laan, Scheller-Bousfield; data/beta_max_correlations_3d.csv), and its first instants
-// against Wagner's theory. A spreading run takes 4-8 minutes
-// on 2 cores, so these are hidden from CI: ./build/default/tests/rime_acceptance "[3d]".
+// against Wagner's theory. A spreading run takes 4-8 minutes on 2 cores, so these are hidden from CI:
+// ./build/default/tests/rime_acceptance "[3d]".
 #include <catch2/catch_test_macros.hpp>
 #include <algorithm>
 #include <initializer_list>
