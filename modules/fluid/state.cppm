@@ -34,13 +34,16 @@ template <int D> struct AuxFields {
   std::vector<Vec<D>> nhat;     // unit normal, zero where |n| <= 0.01/h (eq. 21)
   std::vector<double> lambda;   // thermal conductivity, W/(m K)
   std::vector<Vec<D>> wall_normal;  // unit normal of a nearby wall (pointing out of it), zero far from walls
+  std::vector<Vec<D>> surface;  // surface-tension acceleration (eq. 23), m/s^2; zero off the surface band
   void resize(std::size_t N) {
     L.resize(N, Mat<D>::Identity()); c.resize(N, 1.0); cbar.resize(N, 0.0); wall_normal.resize(N, Vec<D>::Zero());
+    surface.resize(N, Vec<D>::Zero());
     n.resize(N, Vec<D>::Zero()); nhat.resize(N, Vec<D>::Zero()); lambda.resize(N, 0.0);
   }
   void permute(const std::vector<std::uint32_t>& order) {
     rime::permute(L, order); rime::permute(c, order); rime::permute(cbar, order); rime::permute(n, order);
     rime::permute(nhat, order); rime::permute(lambda, order); rime::permute(wall_normal, order);
+    rime::permute(surface, order);
   }
 };
 

@@ -3,6 +3,8 @@
 module;
 #include <algorithm>
 #include <cmath>
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 export module rime.fluid:surface;
 import :state;
 import :terms;
@@ -74,27 +76,74 @@ template <int D> struct ColourGradient {
 // spins up and breaks. So, after Morris (2000), only pairs where both normals are valid count, and the
 // sum is renormalised by sum_j V_j W_ij over those pairs (self term included).
 // In a single-phase drop the particles only sample the liquid half of the smoothed interface: cbar falls
-// from 1 inside to 1/2 at the surface (exactly 1/2 for a flat one), so |n| integrates to 1/2 across it
-// and the printed force gives half the Laplace jump. The force is therefore doubled, as if the missing
-// outer half were there (the Laplace test measures it).
-template <int D> struct SurfaceTension {
-  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+// from 1 inside to 1/2 at the surface, so the printed force would give about half the Laplace jump; it is
+// doubled, as if the missing outer half were there.
+// Measured on a drop at rest (R/dx = 10 / 20 / 40): this curvature reads 1.56 / 1.39 / 1.31 / R (the
+// normals are valid in a band about 2h deep, and the renormalisation by the zeroth moment does not undo
+// that truncation), while sum_i V_i |n_i| over the band is 0.33 / 0.33 / 0.34 per unit length, not 1/2:
+// the errors cancel to 1.02 / 0.93 / 0.90 of sigma / R and drift apart as the spacing shrinks.
+template <int D> struct ShepardCurvature {
+  struct Sum { double kappa = 0.0, shepard = 0.0; };
+  void operator()(const Context<D>& c, const Pair<D>& q, Sum& s) const {
     const auto& nh = c.aux.nhat;
-    if (c.P.kind[q.j] == Kind::wall || nh[q.i].isZero() || nh[q.j].isZero()) return;
+    if (nh[q.j].isZero()) return;  // walls and ice have none
     s.kappa += c.V(q.j) * (nh[q.j] - nh[q.i]).dot(q.gradWc);
     s.shepard += c.V(q.j) * q.W;
   }
-  // Next to a wall, the part of the force that pushes into the wall is taken by the wall's reaction
-  // (without this, contact-line particles at angles below 90 degrees are driven through the wall).
-  Vec<D> force(const Context<D>& c, std::size_t i, const RateSum<D>& s) const {
-    if (c.aux.nhat[i].isZero()) return Vec<D>::Zero();
+  Vec<D> acceleration(const Context<D>& c, std::size_t i, const Sum& s) const {
     const double kappa = s.kappa / (s.shepard + c.V(i) * c.W0);
-    Vec<D> f = c.aux.n[i] * (-2.0 * c.k.sigma / c.P.rho[i] * kappa);
-    const Vec<D>& n_w = c.aux.wall_normal[i];
-    if (!n_w.isZero()) f -= n_w * std::min(0.0, f.dot(n_w));
-    return f;
+    return c.aux.n[i] * (-2.0 * c.k.sigma / c.P.rho[i] * kappa);
   }
 };
+
+// The same force made consistent with the pressure gradient it has to balance (SurfaceForce::consistent,
+// an option: the contact-angle test keeps ShepardCurvature the default, README).
+// The symmetric pressure term gives a particle in a uniform pressure P the push -(2 P / rho_i) s_i,
+// s_i = sum_j V_j grad_i W_ij over all its neighbours (walls and ice included): zero inside, pointing into
+// the liquid at a free surface. So a = -(2 sigma / rho_i) div(nhat)_i s_i is balanced exactly where
+// P = sigma kappa, whatever the particles' arrangement. The divergence of nhat is taken with the
+// first-moment correction over the same pairs (both normals valid), each weighted by w_j = V_j |n_j|:
+// grad nhat = G M^-1, G = sum_j w_j (nhat_j - nhat_i) (x) grad W_ij, M = sum_j w_j (x_j - x_i) (x) grad W_ij,
+// exact for a linear field on the band's one-sided support whatever the weights. Unweighted, the band's
+// inner particles (|n| just past the cut, noisy nhat) drove a drop at R/dx = 40 unstable within two
+// capillary times. Where M is near-singular (valid neighbours along one line) its trace stands in, as in
+// Adami et al. (2010): div = D tr(G) / tr(M). tr(M) is about D |n| in a full support and D |n| / 2 at a
+// flat surface; below D |n_i| / 4 (few valid neighbours: a spike, a particle flung off) it is floored
+// there, so that noisy normals' divergence of O(1/dx) does not fling the particle further.
+template <int D> struct ConsistentCurvature {
+  struct Sum { Mat<D> M = Mat<D>::Zero(), G = Mat<D>::Zero(); Vec<D> s = Vec<D>::Zero(); double wn = 0.0; };
+  void operator()(const Context<D>& c, const Pair<D>& q, Sum& s) const {
+    const double Vj = c.V(q.j);
+    s.s += q.gradW * Vj;
+    const auto& nh = c.aux.nhat;
+    if (nh[q.j].isZero()) return;
+    s.wn = c.aux.n[q.i].norm();
+    const double w = Vj * c.aux.n[q.j].norm();
+    const Vec<D> dn = (nh[q.j] - nh[q.i]) * w;
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) { s.M(a, b) -= q.xij[a] * q.gradW[b] * w; s.G(a, b) += dn[a] * q.gradW[b]; }
+  }
+  static double divergence(const Sum& s) {
+    const double tr = s.M.trace();
+    const double floor = 0.25 * D * s.wn;
+    if (tr > floor) {
+      Eigen::SelfAdjointEigenSolver<Mat<D>> eig;
+      eig.computeDirect(Mat<D>(0.5 * (s.M + s.M.transpose())), Eigen::EigenvaluesOnly);
+      if (eig.eigenvalues().minCoeff() > 0.1 * tr / D) return (s.G * s.M.inverse()).trace();
+    }
+    return tr > 0.0 ? D * s.G.trace() / std::max(tr, floor) : 0.0;
+  }
+  Vec<D> acceleration(const Context<D>& c, std::size_t i, const Sum& s) const {
+    return s.s * (-2.0 * c.k.sigma / c.P.rho[i] * divergence(s));
+  }
+};
+
+// Next to a wall, the part of the surface force that pushes into the wall is taken by the wall's
+// reaction (without this, contact-line particles at angles below 90 degrees are driven through the wall).
+template <int D> Vec<D> without_push_into_wall(Vec<D> a, const Vec<D>& n_w) {
+  if (!n_w.isZero()) a -= n_w * std::min(0.0, a.dot(n_w));
+  return a;
+}
 
 // Adami et al. 2012 wall pressure: p_w = (sum_f p_f W_wf + g . sum_f rho_f (x_w - x_f) W_wf) / sum_f W_wf,
 // so the wall (and ice) particles of eq. 13 carry the liquid's pressure plus the hydrostatic step.

@@ -10,7 +10,7 @@ import :state;
 export namespace rime {
 
 template <int D> struct RateSum {
-  double drho = 0.0, de = 0.0, kappa = 0.0, shepard = 0.0;
+  double drho = 0.0, de = 0.0;
   double heat = 0.0;  // sum_j G_ij (T_j - T_i), W (W/m in 2-D): de gets heat / m_i once the pairs are summed
   Vec<D> dv = Vec<D>::Zero();
   Vec<D> dx = Vec<D>::Zero();  // correction of the advection velocity (eq. 34)

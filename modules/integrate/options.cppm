@@ -15,6 +15,10 @@ enum class InterfaceConductance { harmonic, arithmetic };
 // paper: wall colour from eq. 18/24; contact_angle_normal: wall counts as liquid, normals at the wall
 // turned to the contact angle (ContactAngleNormal).
 enum class WettingModel { paper, contact_angle_normal };
+// How eq. 22-23's force is closed in a single-phase drop (rime.fluid:surface): shepard, the doubled
+// colour-gradient force with Morris' renormalised curvature (rime up to session 15); consistent, the
+// force along the pressure term's own free-surface gradient with a first-moment corrected curvature.
+enum class SurfaceForce { shepard, consistent };
 // predictor_corrector: the paper's eq. 35-36, two force evaluations a step. verlet: Monaghan's (1989)
 // leapfrog as DualSPHysics steps it, one evaluation a step, q^{n+1} = q^{n-1} + 2 dt rate^n with a
 // first-order step q^{n+1} = q^n + dt rate^n every verlet_euler_every steps to keep the two chains
@@ -45,6 +49,7 @@ struct ModelOptions {
   double normal_threshold = 0.05;    // eq. 21's epsilon in |n| > epsilon/h (paper: 0.01; see ColourGradient)
   InterfaceConductance interface = InterfaceConductance::harmonic;
   WettingModel wetting = WettingModel::contact_angle_normal;
+  SurfaceForce surface_force = SurfaceForce::shepard;  // decided by the contact-angle test (README)
   // ContactAngleNormal's blend: no turn where the normal's lateral part |t| is below turn_start, the
   // full turn from turn_start + turn_ramp on (0, 0: the full turn everywhere, the earlier model)
   double turn_start = 0.02, turn_ramp = 0.06;

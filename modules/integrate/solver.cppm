@@ -96,6 +96,7 @@ private:
   template <class Pairs> void solid_sweep(const Pairs& pairs);
   template <class Pairs> void colour_sweep(const Pairs& pairs);
   template <class Pairs> void normal_sweep(const Pairs& pairs);
+  template <class Curvature, class Pairs> void curvature_sweep(const Pairs& pairs);
   template <class Interface, bool surface, bool viscous, AntiClustering anti, bool xsph, class Pairs> void rates_sweep(const Pairs& pairs, bool flow);
   void refresh_pairs() const {
     std::visit([&](const auto& kern) { search_.refresh(P_.x, kern, pairs_); }, kernel_);
@@ -189,6 +190,7 @@ Solver<D>::Solver(SolverSetup<D> setup, const SolverState<D>& st)
   require(st.neighbour_reference.size() == N && aux_.lambda.size() == N && rates_.de.size() == N,
           "saved solver state: particles", N, "equal to the saved state's");
   for (auto m : P_.material) require(m < S_.materials.size(), "particle material index", m, "< number of materials");
+  aux_.surface.assign(N, Vec<D>::Zero());  // not saved: each flow evaluation computes it before the rates
   mark_walls_fixed();
   search_.build(st.neighbour_reference);  // the same candidate lists, so the same pair order
   refresh_pairs();
@@ -223,7 +225,14 @@ template <int D> template <class Pairs> void Solver<D>::sweeps(const Pairs& pair
     // only, and particle shifting, which keeps to the free surface where the normals say it is near
     const bool normals = k.sigma > 0.0 || S_.options.particle_shifting > 0.0;
     if (S_.options.kernel_correction || normals) { const Stopwatch watch(times_.colour_sweep); colour_sweep(pairs); }
-    if (normals) { const Stopwatch watch(times_.normal_sweep); normal_sweep(pairs); }
+    if (normals) {
+      const Stopwatch watch(times_.normal_sweep);  // normals and, with surface tension, the curvature
+      normal_sweep(pairs);
+      if (k.sigma > 0.0) {
+        if (S_.options.surface_force == SurfaceForce::consistent) curvature_sweep<ConsistentCurvature<D>>(pairs);
+        else curvature_sweep<ShepardCurvature<D>>(pairs);
+      }
+    }
   }
   const Stopwatch watch(times_.rates_sweep);
   // the terms are chosen here, once, not by branches in the pair loop
@@ -317,6 +326,18 @@ template <int D> template <class Pairs> void Solver<D>::normal_sweep(const Pairs
   });
 }
 
+// Sweep 3b, liquid particles with a valid normal: curvature and surface-tension acceleration (eq. 22-23).
+template <int D> template <class Curvature, class Pairs> void Solver<D>::curvature_sweep(const Pairs& pairs) {
+  const auto c = context();
+  const Curvature curvature{};
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    if (P_.kind[i] != Kind::fluid || aux_.nhat[i].isZero()) { aux_.surface[i] = Vec<D>::Zero(); return; }
+    typename Curvature::Sum s;
+    for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { curvature(c, q, s); });
+    aux_.surface[i] = without_push_into_wall<D>(curvature.acceleration(c, i, s), aux_.wall_normal[i]);
+  });
+}
+
 // Sweep 4: the rates of density, velocity and enthalpy (eq. 12-17, 22-28, 6/14).
 // Laminar viscosity only where mu > 0, surface tension only where sigma > 0, eq. 34 only where beta != 0.
 template <int D> template <class Interface, bool surface, bool viscous, AntiClustering anti, bool xsph, class Pairs> void Solver<D>::rates_sweep(const Pairs& pairs, bool flow) {
@@ -334,7 +355,7 @@ template <int D> template <class Interface, bool surface, bool viscous, AntiClus
       optional(std::bool_constant<anti == AntiClustering::artificial_stress>{}, ArtificialStress<D>{o.artificial_stress, inverse_W_dx}),
       optional(std::bool_constant<anti == AntiClustering::shifting>{}, shifting),
       std::make_tuple(WallRepulsion<D>{}),
-      optional(std::bool_constant<surface>{}, SurfaceTension<D>{}), optional(std::bool_constant<xsph>{}, VelocityCorrection<D>{o.beta_xsph}));
+      optional(std::bool_constant<xsph>{}, VelocityCorrection<D>{o.beta_xsph}));
   const HeatConduction<D, Interface> conduction{};
   const WorkTerms<D> work{};
   const bool heat = o.heat, work_on = o.heat && o.work_terms;
@@ -351,7 +372,7 @@ template <int D> template <class Interface, bool surface, bool viscous, AntiClus
         if (work_on) work(c, q, s);
       });
       s.dv += S_.constants.g;
-      if constexpr (surface) s.dv += SurfaceTension<D>{}.force(c, i, s);
+      if constexpr (surface) s.dv += aux_.surface[i];
       if constexpr (anti == AntiClustering::shifting) s.dx += shifting.velocity(c, i, s);
     } else if (conducts) {
       // between two temperature-held particles nothing evolves, and their fluxes cancel in the heat

@@ -135,3 +135,85 @@ TEST_CASE("the contact-angle normal is turned only where the surface leans on th
     CHECK(-b.dot(n_w) > -full(mid, n_w).dot(n_w));
   }
 }
+
+namespace {
+// Particle 0 at the origin of a half lattice (y <= 0, spacing 1e-4 m) cut at the kernel's support: the
+// one-sided neighbourhood of a particle on a flat free surface. Normals set by the caller.
+struct HalfLattice {
+  Particles<2> P;
+  AuxFields<2> aux;
+  FluidConstants<2> k{1.3e-4, 1e-4, 20.0, 1000.0, 1e-3, 0.072, Vec<2>(0.0, 0.0)};
+  std::vector<double> inv_rho;
+  Gaussian<2> W{1.3e-4};
+  HalfLattice() {
+    P.add(Kind::fluid, Vec<2>::Zero(), Vec<2>::Zero(), 1e-5, 1e-5, 1000.0, 0.0, 0, false);
+    for (int a = -4; a <= 4; ++a)
+      for (int b = -4; b <= 0; ++b)
+        if ((a || b) && std::hypot(a, b) * 1e-4 < W.support()) P.add(Kind::fluid, Vec<2>(a * 1e-4, b * 1e-4), Vec<2>::Zero(), 1e-5, 1e-5, 1000.0, 0.0, 0, false);
+    aux.resize(P.size());
+    inv_rho.assign(P.size(), 1e-3);
+  }
+  Context<2> context() const { return {P, aux, k, W.W(0.0), inv_rho}; }
+  template <class F> void pairs(F&& f) const {
+    for (std::size_t j = 1; j < P.size(); ++j) {
+      const Vec<2> xij = P.x[0] - P.x[j];
+      const Vec<2> g = W.gradW(xij, xij.norm());
+      f(Pair<2>{0, j, xij.norm(), W.W(xij.norm()), xij, g, g});
+    }
+  }
+};
+}  // namespace
+
+// The consistent closure's curvature is the divergence of nhat with the first-moment correction over
+// the valid pairs: exact for a linear field on a one-sided support, whatever the |n| weights. The
+// Shepard-renormalised sum of the default closure is not (it is why that curvature reads about 1.3 / R on a drop).
+TEST_CASE("the consistent curvature is exact for a linear normal field on a one-sided support", "[unit][fluid][surface]") {
+  HalfLattice L;
+  Mat<2> A;
+  A << 300.0, 120.0, -80.0, 500.0;  // 1/m: div = 800 /m
+  for (std::size_t j = 0; j < L.P.size(); ++j) {
+    L.aux.nhat[j] = Vec<2>(0.1, -0.9) + A * L.P.x[j];
+    L.aux.n[j] = L.aux.nhat[j] * (1.0 + 0.3 * std::sin(static_cast<double>(j)));  // uneven weights
+  }
+  ConsistentCurvature<2>::Sum s;
+  ShepardCurvature<2>::Sum shepard;
+  const auto c = L.context();
+  L.pairs([&](const Pair<2>& q) { ConsistentCurvature<2>{}(c, q, s); ShepardCurvature<2>{}(c, q, shepard); });
+  CHECK_THAT(ConsistentCurvature<2>::divergence(s), WithinRel(A.trace(), 1e-9));
+  const double shepard_div = shepard.kappa / (shepard.shepard + c.V(0) * c.W0);
+  CHECK(std::abs(shepard_div / A.trace() - 1.0) > 0.1);
+}
+
+// The point of the consistent closure: in a uniform pressure P = sigma kappa the symmetric pressure
+// term's push on a free-surface particle and the surface force cancel, on any arrangement. The one-sided
+// fit of a curved normal field is first order in h / R.
+TEST_CASE("the consistent surface force balances the pressure term at P = sigma kappa", "[unit][fluid][surface]") {
+  auto on_circle = [](double R) {  // normals of a circle of radius R through the particle, centred below it
+    HalfLattice L;
+    const Vec<2> centre(0.0, -R);
+    for (std::size_t j = 0; j < L.P.size(); ++j) {
+      L.aux.nhat[j] = -(L.P.x[j] - centre).normalized();
+      L.aux.n[j] = L.aux.nhat[j] * 2000.0;
+    }
+    return L;
+  };
+  auto curvature = [](const HalfLattice& L, ConsistentCurvature<2>::Sum& s) {
+    const auto c = L.context();
+    L.pairs([&](const Pair<2>& q) { ConsistentCurvature<2>{}(c, q, s); });
+    return -ConsistentCurvature<2>::divergence(s);
+  };
+  const double R = 1e-3;
+  HalfLattice L = on_circle(R), far = on_circle(4.0 * R);
+  ConsistentCurvature<2>::Sum s, s_far;
+  const double kappa = curvature(L, s), error = std::abs(kappa * R - 1.0);
+  const double error_far = std::abs(curvature(far, s_far) * 4.0 * R - 1.0);
+  CHECK(error < 0.13);  // h / R; measured 0.081 at R / h = 7.7 and 0.020 at 4 R
+  CHECK(error_far < 0.35 * error);
+  for (auto& p : L.P.p) p = L.k.sigma * kappa;
+  RateSum<2> r;
+  const auto c = L.context();
+  L.pairs([&](const Pair<2>& q) { PressureGradient<2>{}(c, q, r); });
+  const Vec<2> a = ConsistentCurvature<2>{}.acceleration(c, 0, s);
+  CHECK(a[1] < 0.0);  // into the liquid
+  CHECK((r.dv + a).norm() < 1e-12 * a.norm());
+}
