@@ -26,6 +26,6 @@ target_sources(rime
     integrate/solver_3d.cpp
     stepper/simulate.cpp
     io/writer.cpp io/checkpoint.cpp
-    verify/fluid_cases.cpp verify/flow_cases.cpp verify/thermal_cases.cpp verify/stage_cases.cpp verify/wetting_cases.cpp verify/reference_tables.cpp verify/registry.cpp
+    verify/fluid_cases.cpp verify/flow_cases.cpp verify/thermal_cases.cpp verify/stage_cases.cpp verify/wetting_cases.cpp verify/reference_tables.cpp verify/registry.cpp verify/signal.cpp
 )
 target_link_libraries(rime PUBLIC rime_abi Eigen3::Eigen PRIVATE HDF5::HDF5 $<BUILD_INTERFACE:rime_warnings>)

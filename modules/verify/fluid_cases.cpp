@@ -86,26 +86,32 @@ std::vector<Verification> verify_hydrostatic(const HydrostaticParams& p) {
 
 Verification verify_laplace(const LaplaceParams& p) {
   Case<2> c = free_drop("laplace", p.radius, p.cells);
-  // the drop starts at zero pressure and rings acoustically; the mean over the last two thirds of the run
+  c.model.surface_force = p.surface_force;
+  // The drop starts at zero pressure and rings: at R/dx = 40 about one period a capillary time, still
+  // +-0.5 sigma/R after four. A plain mean over the last two thirds covers under three periods and
+  // moved by several % with the sampling, so the level is fitted with its damped ringing (settled_level).
   const double t_cap = std::sqrt(c.materials[0].rho * std::pow(p.radius, 3) / c.sigma);
   RunOptions o;
   o.t_end = p.capillary_times * t_cap;
-  o.every = o.t_end / 60.0;
-  double sum = 0.0;
-  int n = 0;
+  o.every = o.t_end / 600.0;
+  std::vector<double> t, inner;
   for (const auto& s : simulate(c, o))
-    if (s.t > o.t_end / 3.0) { sum += mean_inner_pressure(s, p.radius); ++n; }
-  const double measured = sum / n, expected = c.sigma / p.radius;
-  return {"laplace-R" + std::to_string(p.radius * 1e3).substr(0, 3) + "mm", "inside pressure - outside, Pa", measured, expected,
+    if (s.t > o.t_end / 3.0) { t.push_back(s.t); inner.push_back(mean_inner_pressure(s, p.radius)); }
+  double plain = 0.0;
+  for (double v : inner) plain += v;
+  plain /= static_cast<double>(std::max<std::size_t>(inner.size(), 1));
+  const double measured = settled_level(t, inner), expected = c.sigma / p.radius;
+  return {"laplace-R" + std::to_string(p.radius * 1e3).substr(0, 3) + "mm" + form_suffix(p.surface_force), "inside pressure - outside, Pa", measured, expected,
           std::abs(measured - expected) / expected, 0.05,
-          "R/dx = " + std::to_string(p.cells) + ", " + std::to_string(p.capillary_times) +
-              " capillary times sqrt(rho R^3/sigma), mean over the last two thirds"};
+          "R/dx = " + std::to_string(p.cells) + ", " + fmt_num(p.capillary_times) +
+              " capillary times sqrt(rho R^3/sigma), level of the damped ringing over the last two thirds (plain mean " + fmt_num(plain) + " Pa)"};
 }
 
 // The mode is started from the circle with its velocity field v = eps omega (x, -y), so that
 // r(t) = R (1 + eps sin(omega t) cos 2 theta); the period is read off the zero crossings of Ixx - Iyy.
 Verification verify_oscillation(const OscillationParams& p) {
   Case<2> c = free_drop("oscillation", p.radius, p.cells);
+  c.model.surface_force = p.surface_force;
   const double R = p.radius, rho = c.materials[0].rho;
   const double omega = std::sqrt(6.0 * c.sigma / (rho * R * R * R));
   const double period = 2.0 * pi / omega;
@@ -124,7 +130,7 @@ Verification verify_oscillation(const OscillationParams& p) {
     d_prev = d;
   }
   const double measured = crossings.size() >= 2 ? 2.0 * (crossings[1] - crossings[0]) : 0.0;
-  return {"oscillation", "mode-2 period, s", measured, period, std::abs(measured - period) / period, 0.05,
+  return {"oscillation" + form_suffix(p.surface_force), "mode-2 period, s", measured, period, std::abs(measured - period) / period, 0.05,
           "R = " + std::to_string(R) + " m, R/dx = " + std::to_string(p.cells) + ", eps = " + std::to_string(p.eps) +
               ", " + std::to_string(crossings.size()) + " zero crossings of Ixx - Iyy"};
 }

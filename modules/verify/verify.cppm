@@ -33,29 +33,35 @@ struct Verification {
   }
 };
 
+// The level a ringing record (t ascending, evenly sampled) settles to: the constant of the least-squares
+// damped sinusoid P + e^(-lambda t) (a cos w t + b sin w t), w and lambda searched on a grid. A plain
+// mean over a record of a few periods is off by up to the amplitude / (pi x periods).
+double settled_level(const std::vector<double>& t, const std::vector<double>& y);
+
 // 1. A water column at rest stays at rest; its bottom pressure is rho g H.
 struct HydrostaticParams { double height = 0.02; int cells = 20; double crossings = 20.0; };
 std::vector<Verification> verify_hydrostatic(const HydrostaticParams& = {});
 
 // 2. 2-D Laplace law: a circular drop settles to an inside pressure sigma / R.
-struct LaplaceParams { double radius = 1e-3; int cells = 20; double capillary_times = 4.0; };
+struct LaplaceParams { double radius = 1e-3; int cells = 20; double capillary_times = 4.0; SurfaceForce surface_force = SurfaceForce::shepard; };
 Verification verify_laplace(const LaplaceParams& = {});
 
 // 3. Mode-2 oscillation of a 2-D drop, r = R (1 + eps cos 2 theta): period 2 pi / omega, omega^2 = 6 sigma/(rho R^3).
-struct OscillationParams { double radius = 1e-3; int cells = 20; double eps = 0.05; double periods = 1.25; };
+struct OscillationParams { double radius = 1e-3; int cells = 20; double eps = 0.05; double periods = 1.25; SurfaceForce surface_force = SurfaceForce::shepard; };
 Verification verify_oscillation(const OscillationParams& = {});
 
 // 4. A drop on the wall without gravity settles to the requested static contact angle.
 struct ContactAngleParams {
   double radius = 1e-3; int cells = 20; double theta_deg = 90.0; double t_end = 12e-3;
   WettingModel wetting = WettingModel::contact_angle_normal;
+  SurfaceForce surface_force = SurfaceForce::shepard;
 };
 Verification verify_contact_angle(const ContactAngleParams& = {});
 
 // 4b. The wetting model on a lamella: the horizontal surface force on the half of a flat film at rest
 // against the spreading coefficient sigma (cos theta - 1), and a thin periodic film with velocity noise
 // that must stay at rest. The film's shape is given in spacings (dx = 1e-4 m).
-struct ContactLineForceParams { double theta_deg = 90.0; int layers = 16; int columns = 40; };
+struct ContactLineForceParams { double theta_deg = 90.0; int layers = 16; int columns = 40; SurfaceForce surface_force = SurfaceForce::shepard; };
 Verification verify_contact_line_force(const ContactLineForceParams& = {});
 struct FilmAtRestParams { int layers = 2; double theta_deg = 60.0; double t_end = 5e-3; };
 Verification verify_film_at_rest(const FilmAtRestParams& = {});
@@ -137,4 +143,6 @@ inline std::string fmt_num(double v) {
   s << v;
   return s.str();
 }
+// A case's name gets this for the non-default surface force, so both forms can sit in one table.
+inline std::string form_suffix(SurfaceForce f) { return f == SurfaceForce::consistent ? "-consistent" : ""; }
 }  // namespace rime
