@@ -154,12 +154,14 @@ void apply_case_text(std::string_view content, const std::string& path, DropletI
     if (t->contains("influence")) d.ice.X = number(path, *t, "ice", "influence", 0.0, 1.0);
   }
   if (auto* t = root["numerics"].as_table()) {
-    known_keys(path, *t, "numerics", {"resolution", "sound_speed", "gap", "artificial_stress", "particle_shifting"});
+    known_keys(path, *t, "numerics", {"resolution", "sound_speed", "gap", "artificial_stress", "particle_shifting", "surface_force"});
     if (t->contains("resolution")) d.cells = whole(path, *t, "numerics", "resolution", 4.0, 400.0);
     if (t->contains("sound_speed")) d.sound_speed = number(path, *t, "numerics", "sound_speed", 0.0, 1e4);
     if (t->contains("gap")) d.gap = number(path, *t, "numerics", "gap", 0.0, 100.0);
     if (t->contains("artificial_stress")) d.artificial_stress = number(path, *t, "numerics", "artificial_stress", 0.0, 0.8);
     if (t->contains("particle_shifting")) d.particle_shifting = number(path, *t, "numerics", "particle_shifting", 0.0, 6.0);
+    if (t->contains("surface_force"))
+      d.surface_force = text(path, *t, "numerics", "surface_force", {"shepard", "consistent"}) == "consistent" ? SurfaceForce::consistent : SurfaceForce::shepard;
   }
 }
 

@@ -43,6 +43,7 @@ Verification verify_contact_angle(const ContactAngleParams& p) {
   Case<2> c = droplet_on_wall<2>(d);
   c.gravity = 0.0;
   c.model.wetting = p.wetting;
+  c.model.surface_force = p.surface_force;
   // the static angle does not depend on viscosity: a 20x more viscous liquid settles within the run
   c.materials[0].mu = 20.0 * c.materials[0].mu;
   c.sound_speed = 1.5 * default_sound_speed(c);  // stiffer, so the contact line does not compress particles
@@ -66,7 +67,7 @@ Verification verify_contact_angle(const ContactAngleParams& p) {
   }
   const double measured = failure.empty() && n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
   const bool paper = p.wetting == WettingModel::paper;
-  return {std::string(paper ? "contact-angle-paper-" : "contact-angle-") + fmt_num(p.theta_deg),
+  return {std::string(paper ? "contact-angle-paper-" : "contact-angle-") + fmt_num(p.theta_deg) + form_suffix(p.surface_force),
           "static contact angle from cap height and base, deg", measured,
           p.theta_deg, std::abs(measured - p.theta_deg), 10.0,
           "R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) + ", no gravity, from a 90-degree cap, mean over the last half of " +

@@ -19,6 +19,20 @@ std::vector<Verification> run_verification(const std::string& name, double scale
   if (name == "hydrostatic") return verify_hydrostatic({.cells = cells(20)});
   if (name == "laplace") return {verify_laplace({.radius = 1e-3, .cells = cells(20)}), verify_laplace({.radius = 1.3e-3, .cells = cells(20)})};
   if (name == "oscillation") return {verify_oscillation({.cells = cells(30)})};
+  // the other closure of the surface force (SurfaceForce::consistent), not in the default list
+  constexpr auto consistent = SurfaceForce::consistent;
+  if (name == "laplace-consistent")
+    return {verify_laplace({.radius = 1e-3, .cells = cells(20), .surface_force = consistent}),
+            verify_laplace({.radius = 1.3e-3, .cells = cells(20), .surface_force = consistent})};
+  if (name == "oscillation-consistent") return {verify_oscillation({.cells = cells(30), .surface_force = consistent})};
+  if (name == "contact-angle-consistent")
+    return {verify_contact_angle({.cells = cells(20), .theta_deg = 60.0, .surface_force = consistent}),
+            verify_contact_angle({.cells = cells(20), .theta_deg = 90.0, .surface_force = consistent}),
+            verify_contact_angle({.cells = cells(20), .theta_deg = 120.0, .surface_force = consistent})};
+  if (name == "contact-line-force-consistent")
+    return {verify_contact_line_force({.theta_deg = 60.0, .surface_force = consistent}),
+            verify_contact_line_force({.theta_deg = 90.0, .surface_force = consistent}),
+            verify_contact_line_force({.theta_deg = 120.0, .surface_force = consistent})};
   if (name == "contact-angle")
     return {verify_contact_angle({.cells = cells(20), .theta_deg = 60.0}), verify_contact_angle({.cells = cells(20), .theta_deg = 90.0}),
             verify_contact_angle({.cells = cells(20), .theta_deg = 120.0}),

@@ -44,6 +44,7 @@ double lattice_noise(long a, long b) {
 Verification verify_contact_line_force(const ContactLineForceParams& p) {
   const double half = p.columns * film_dx;
   Case<2> c = film_on_wall("contact-line-force", p.theta_deg, p.layers, -half, half);
+  c.model.surface_force = p.surface_force;
   c.model.beta_xsph = 0.0;          // the particles' velocities are then what the forces gave them
   c.model.dt_fixed = 1e-10;         // one step: positions move by 1e-20 m
   RunOptions o;
@@ -57,7 +58,7 @@ Verification verify_contact_line_force(const ContactLineForceParams& p) {
       if (P.kind[i] == Kind::fluid && P.x[i][0] > 0.0) Fx += P.m[i] * P.v[i][0] / s.t;
   }
   const double expected = c.sigma * (std::cos(p.theta_deg * pi / 180.0) - 1.0);
-  return {"contact-line-force-" + fmt_num(p.theta_deg), "horizontal surface force on a film's half, N/m", Fx, expected,
+  return {"contact-line-force-" + fmt_num(p.theta_deg) + form_suffix(p.surface_force), "horizontal surface force on a film's half, N/m", Fx, expected,
           std::abs(Fx / expected - 1.0), 0.10,
           "film " + std::to_string(p.layers) + " x " + std::to_string(2 * p.columns) + " spacings, dx = 1e-4 m, at rest; expected sigma (cos theta - 1)"};
 }
