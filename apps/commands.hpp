@@ -36,11 +36,16 @@ struct RunArgs {
   double checkpoint_seconds = 60.0; // > 0: a checkpoint every this many seconds of wall time
   std::string resume;               // non-empty: continue the run whose checkpoint is in this directory
   std::vector<std::string> command; // the command line, saved in checkpoints to rebuild the case on resume
+  // A sweep's variable (velocity | wall_temperature | weber, empty: none) and value: set after the case
+  // file, so that a sweep over a file's case varies what it says it varies.
+  std::string swept;
+  double swept_value = 0.0;
 };
 
 struct RunSummary {
   double beta_max = 0.0, extent_max = 0.0, icing_time = 0.0, final_frozen = 0.0, wall_seconds = 0.0;
   long steps = 0, particles = 0, checkpoints = 0;
+  int cells = 0;                    // R_d / dx as run (a case file may set it)
   int interrupted = 0;              // the signal that stopped the run, 0 if none
   double output_seconds = 0.0;      // writing HDF5, CSV, checkpoints and charts
   double solver_seconds[7] = {};    // StepTimes: neighbours, wall, colour, normal, rates sweeps, update, heat solve

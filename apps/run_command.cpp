@@ -49,6 +49,9 @@ DropletImpact impact_from(const RunArgs& a) {
   if (a.preset == "hu" || a.preset == "weber") d.wall_temperature = a.wall_temperature;
   if (a.weber > 0.0) d.sigma = water().rho * d.speed * d.speed * 2.0 * d.radius / a.weber;
   if (!a.case_file.empty()) apply_case_file(a.case_file, d);
+  if (a.swept == "velocity") d.speed = a.swept_value;
+  else if (a.swept == "wall_temperature") d.wall_temperature = a.swept_value;
+  else if (a.swept == "weber") d.sigma = water().rho * d.speed * d.speed * 2.0 * d.radius / a.swept_value;
   if (a.physical_ice) d.ice.enabled = false;
   if (a.flow_only) d.heat = false;
   if (a.particle_shifting >= 0.0) d.particle_shifting = a.particle_shifting;
@@ -116,6 +119,7 @@ template <int D> RunSummary run_case_in(const RunArgs& a, const DropletImpact& d
     r.extent_max = std::max(r.extent_max, s.obs.extent);
     r.steps = s.step;
     r.particles = static_cast<long>(s.x.size());
+    r.cells = d.cells;
     r.final_frozen = s.obs.frozen_fraction;
     r.icing_time = s.obs.icing_time;
     const bool last = s.obs.frozen_fraction >= o.stop_frozen_fraction || s.t >= o.t_end;
@@ -184,7 +188,7 @@ RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile st
 namespace {
 // LAMMPS-style: where the wall time of this process went.
 void print_performance(const RunSummary& r) {
-  const char* names[] = {"neighbour search", "wall sweep", "colour + correction sweep", "normal sweep", "rates sweep",
+  const char* names[] = {"neighbour search", "wall sweep", "colour + correction sweep", "normal + curvature sweep", "rates sweep",
                          "update (integrate, phase)", "implicit heat solve"};
   double accounted = r.output_seconds;
   fmt::print("\nperformance: {} steps, {:.1f} steps/s, {:.3e} particle-steps/s, {:.2f} s wall\n", r.steps,

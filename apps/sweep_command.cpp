@@ -67,10 +67,6 @@ int sweep(const SweepArgs& a) {
   const auto [name, values] = parse_vary(a.vary);
   std::filesystem::create_directories(a.base.out);
   const std::string table = a.base.out + "/sweep.csv";
-  std::ofstream csv(table);
-  csv << "# rime sweep of case '" << a.base.preset << "' over " << name << "; R/dx = " << a.base.resolution
-      << "; units: velocity m/s, wall_temperature C, weber 1, beta_max 1, icing_time s, wall_seconds s\n"
-      << name << ",beta_max,extent_max,icing_time,final_frozen_fraction,steps,particles,wall_seconds\n";
   // The runs go to a pool of min(cores, runs) workers, the cores split between them: each run's result
   // does not depend on its thread count (gather-style sweeps), so the table is the same as a serial sweep's.
   const std::size_t n = values.size();
@@ -88,6 +84,8 @@ int sweep(const SweepArgs& a) {
       if (name == "velocity") r.velocity = v;
       else if (name == "wall_temperature") r.wall_temperature = v;
       else r.weber = v;
+      r.swept = name;
+      r.swept_value = v;
       r.out = a.base.out + "/" + fmt::format("{}_{:g}", name, v);
       r.quiet = a.base.quiet || workers > 1;
       r.checkpoint_seconds = 0.0;  // a sweep is rerun, not resumed: each case takes minutes
@@ -109,6 +107,13 @@ int sweep(const SweepArgs& a) {
   work();
   for (auto& t : pool) t.join();
 
+  int cells = a.base.resolution;  // as run: a case file may set it
+  for (std::size_t k = 0; k < n; ++k)
+    if (errors[k].empty() && results[k].cells > 0) cells = results[k].cells;
+  std::ofstream csv(table);
+  csv << "# rime sweep of case '" << (a.base.case_file.empty() ? a.base.preset : a.base.case_file) << "' over " << name
+      << "; R/dx = " << cells << "; units: velocity m/s, wall_temperature C, weber 1, beta_max 1, icing_time s, wall_seconds s\n"
+      << name << ",beta_max,extent_max,icing_time,final_frozen_fraction,steps,particles,wall_seconds\n";
   const std::string model = a.base.dimensions == 3 ? "rime (3-D)" : "rime (2-D)";
   Series beta{model + (a.base.dimensions == 3 ? ", wetted D/D_0" : ", wetted R/R_d"), {}, {}}, icing{model, {}, {}};
   for (std::size_t k = 0; k < n; ++k) {

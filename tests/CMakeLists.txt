@@ -50,6 +50,8 @@ endif()
 if(RIME_BUILD_APPS)
   add_test(NAME app_run_flow_only COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/run_flow_only.sh $<TARGET_FILE:rime_app> ${CMAKE_CURRENT_BINARY_DIR}/run_flow_only)
   set_tests_properties(app_run_flow_only PROPERTIES LABELS "app" TIMEOUT 120)
+  add_test(NAME app_sweep_file COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_file.sh $<TARGET_FILE:rime_app> ${CMAKE_CURRENT_BINARY_DIR}/sweep_file)
+  set_tests_properties(app_sweep_file PROPERTIES LABELS "app" TIMEOUT 120)
 endif()
 
 # libFuzzer on the case-file parser (asan preset: the whole library carries -fsanitize=fuzzer-no-link),

@@ -78,6 +78,7 @@ struct ModelOptions {
 
 // Wall time spent in each part of the steps so far, s: the performance summary at the end of a run.
 struct StepTimes {
+  // normal_sweep: the normals and, with surface tension, the curvature sweep
   double neighbours = 0.0, wall_sweep = 0.0, colour_sweep = 0.0, normal_sweep = 0.0, rates_sweep = 0.0, update = 0.0,
          heat_solve = 0.0;
   double total() const { return neighbours + wall_sweep + colour_sweep + normal_sweep + rates_sweep + update + heat_solve; }

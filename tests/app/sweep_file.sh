@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# `rime sweep --file`: the swept variable wins over the file's value (it used to run every row at the
+# file's speed), and the table's header gives the resolution the file set.
+set -euo pipefail
+rime=$1 out=$2
+rm -rf "$out" && mkdir -p "$out"
+printf '[droplet]\nspeed = 2.0\n[numerics]\nresolution = 5\n' > "$out/case.toml"
+"$rime" sweep --file "$out/case.toml" --vary velocity=1,2 --flow-only --flow-times 1 --quiet --out "$out/sweep" > "$out.log"
+grep -q "R/dx = 5;" "$out/sweep/sweep.csv"
+# a flow stage of 1 R/U: 1.3 ms at 1 m/s, 0.65 ms at 2 m/s
+awk -F, 'END { exit !($1 >= 0.0013 && $1 < 0.00132) }' "$out/sweep/velocity_1/run.csv"
+awk -F, 'END { exit !($1 >= 0.00065 && $1 < 0.00066) }' "$out/sweep/velocity_2/run.csv"
