@@ -111,21 +111,21 @@ template <int D> struct ShepardCurvature {
 // flat surface; below D |n_i| / 4 (few valid neighbours: a spike, a particle flung off) it is floored
 // there, so that noisy normals' divergence of O(1/dx) does not fling the particle further.
 template <int D> struct ConsistentCurvature {
-  struct Sum { Mat<D> M = Mat<D>::Zero(), G = Mat<D>::Zero(); Vec<D> s = Vec<D>::Zero(); double wn = 0.0; };
+  struct Sum { Mat<D> M = Mat<D>::Zero(), G = Mat<D>::Zero(); Vec<D> s = Vec<D>::Zero(); };
   void operator()(const Context<D>& c, const Pair<D>& q, Sum& s) const {
     const double Vj = c.V(q.j);
     s.s += q.gradW * Vj;
     const auto& nh = c.aux.nhat;
     if (nh[q.j].isZero()) return;
-    s.wn = c.aux.n[q.i].norm();
     const double w = Vj * c.aux.n[q.j].norm();
     const Vec<D> dn = (nh[q.j] - nh[q.i]) * w;
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) { s.M(a, b) -= q.xij[a] * q.gradW[b] * w; s.G(a, b) += dn[a] * q.gradW[b]; }
   }
-  static double divergence(const Sum& s) {
+  // n_i: |n_i|, the particle's own weight, which sets the floor of tr(M)
+  static double divergence(const Sum& s, double n_i) {
     const double tr = s.M.trace();
-    const double floor = 0.25 * D * s.wn;
+    const double floor = 0.25 * D * n_i;
     if (tr > floor) {
       Eigen::SelfAdjointEigenSolver<Mat<D>> eig;
       eig.computeDirect(Mat<D>(0.5 * (s.M + s.M.transpose())), Eigen::EigenvaluesOnly);
@@ -134,7 +134,7 @@ template <int D> struct ConsistentCurvature {
     return tr > 0.0 ? D * s.G.trace() / std::max(tr, floor) : 0.0;
   }
   Vec<D> acceleration(const Context<D>& c, std::size_t i, const Sum& s) const {
-    return s.s * (-2.0 * c.k.sigma / c.P.rho[i] * divergence(s));
+    return s.s * (-2.0 * c.k.sigma / c.P.rho[i] * divergence(s, c.aux.n[i].norm()));
   }
 };
 

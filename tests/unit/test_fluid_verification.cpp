@@ -28,13 +28,14 @@ TEST_CASE("a circular drop settles to the 2-D Laplace pressure sigma/R", "[fluid
 }
 
 // Not converged with the default closure of the surface force: +10.2 / -1.7 / -8.2 % at R/dx = 10 / 20 / 40
-// (the curvature's excess and the band's missing |n| cancel at 20 only, README). Hidden (4 min); fails.
-TEST_CASE("the Laplace pressure holds at R/dx = 40", "[.][fluid][verification][convergence][!mayfail]") {
+// (the curvature's excess and the band's missing |n| cancel at 20 only, README). Hidden (4 min; not
+// tagged [verification], whose ctest spec would select it): rime_unit "[convergence]". Fails.
+TEST_CASE("the Laplace pressure holds at R/dx = 40", "[.][fluid][convergence][!mayfail]") {
   for (const auto& v : run_verification("laplace", 2.0)) check(v);
 }
 
 // The consistent closure converges at first order (+13.5 / +6.0 / -1.0 %, 1.3 mm +3.5 % at R/dx = 40): passes.
-TEST_CASE("the Laplace pressure of the consistent surface force holds at R/dx = 40", "[.][fluid][verification][convergence]") {
+TEST_CASE("the Laplace pressure of the consistent surface force holds at R/dx = 40", "[.][fluid][convergence]") {
   for (const auto& v : run_verification("laplace-consistent", 2.0)) check(v);
 }
 

@@ -179,7 +179,7 @@ TEST_CASE("the consistent curvature is exact for a linear normal field on a one-
   ShepardCurvature<2>::Sum shepard;
   const auto c = L.context();
   L.pairs([&](const Pair<2>& q) { ConsistentCurvature<2>{}(c, q, s); ShepardCurvature<2>{}(c, q, shepard); });
-  CHECK_THAT(ConsistentCurvature<2>::divergence(s), WithinRel(A.trace(), 1e-9));
+  CHECK_THAT(ConsistentCurvature<2>::divergence(s, L.aux.n[0].norm()), WithinRel(A.trace(), 1e-9));
   const double shepard_div = shepard.kappa / (shepard.shepard + c.V(0) * c.W0);
   CHECK(std::abs(shepard_div / A.trace() - 1.0) > 0.1);
 }
@@ -200,7 +200,7 @@ TEST_CASE("the consistent surface force balances the pressure term at P = sigma 
   auto curvature = [](const HalfLattice& L, ConsistentCurvature<2>::Sum& s) {
     const auto c = L.context();
     L.pairs([&](const Pair<2>& q) { ConsistentCurvature<2>{}(c, q, s); });
-    return -ConsistentCurvature<2>::divergence(s);
+    return -ConsistentCurvature<2>::divergence(s, L.aux.n[0].norm());
   };
   const double R = 1e-3;
   HalfLattice L = on_circle(R), far = on_circle(4.0 * R);
