@@ -107,6 +107,48 @@ Verification verify_laplace(const LaplaceParams& p) {
               " capillary times sqrt(rho R^3/sigma), level of the damped ringing over the last two thirds (plain mean " + fmt_num(plain) + " Pa)"};
 }
 
+// What the default closure's Laplace agreement cancels (reported, not judged): on the drop at rest, over
+// the band of particles with a valid normal, the curvature of both closures (weighted by V |n|) against
+// 1/R, and sum V |n| (the colour's jump the doubled force assumes) and sum V |s| per unit length against 1/2.
+std::vector<Verification> verify_surface_band(const SurfaceBandParams& p) {
+  Case<2> c = free_drop("surface-band", p.radius, p.cells);
+  const double R = p.radius, t_cap = std::sqrt(c.materials[0].rho * R * R * R / c.sigma);
+  RunOptions o;
+  o.t_end = p.capillary_times * t_cap;
+  o.every = o.t_end;
+  double shepard = 0.0, consistent = 0.0, n_sum = 0.0, s_sum = 0.0;
+  for (const auto& s : simulate(c, o)) {
+    if (s.t < 0.999 * o.t_end) continue;
+    const auto& solver = *s.solver;
+    const auto& P = solver.particles();
+    const auto& aux = solver.aux();
+    std::vector<double> inv_rho(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i) inv_rho[i] = 1.0 / P.rho[i];
+    const Context<2> ctx{P, aux, solver.setup().constants, Gaussian<2>{solver.setup().constants.h}.W(0.0), inv_rho};
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.kind[i] != Kind::fluid || aux.nhat[i].isZero()) continue;
+      ShepardCurvature<2>::Sum a;
+      ConsistentCurvature<2>::Sum b;
+      for_each_pair(solver.pairs(), P.x, aux, i, [&](const Pair<2>& q) { ShepardCurvature<2>{}(ctx, q, a); ConsistentCurvature<2>{}(ctx, q, b); });
+      const double w = ctx.V(i) * aux.n[i].norm();
+      shepard -= w * a.kappa / (a.shepard + ctx.V(i) * ctx.W0);
+      consistent -= w * ConsistentCurvature<2>::divergence(b, aux.n[i].norm());
+      n_sum += w;
+      s_sum += ctx.V(i) * b.s.norm();
+    }
+  }
+  const std::string note = "drop at rest, R = " + fmt_num(R) + " m, R/dx = " + std::to_string(p.cells) + ", after " + fmt_num(p.capillary_times) +
+                           " capillary times; over the particles with a valid normal";
+  auto row = [&](const std::string& name, const std::string& quantity, double measured, double expected) {
+    return Verification{"surface-band-" + name, quantity, measured, expected, std::abs(measured / expected - 1.0), 0.0, note, false};
+  };
+  const double perimeter = 2.0 * pi * R;
+  return {row("curvature", "curvature x R, default closure (Shepard-renormalised)", shepard / n_sum * R, 1.0),
+          row("curvature-consistent", "curvature x R, consistent closure (first-moment corrected)", consistent / n_sum * R, 1.0),
+          row("n", "sum V |n| / (2 pi R), the colour jump the doubled force assumes", n_sum / perimeter, 0.5),
+          row("s", "sum V |s| / (2 pi R), s = sum V grad W", s_sum / perimeter, 0.5)};
+}
+
 // The mode is started from the circle with its velocity field v = eps omega (x, -y), so that
 // r(t) = R (1 + eps sin(omega t) cos 2 theta); the period is read off the zero crossings of Ixx - Iyy.
 Verification verify_oscillation(const OscillationParams& p) {

@@ -21,6 +21,7 @@ std::vector<Verification> run_verification(const std::string& name, double scale
   if (name == "oscillation") return {verify_oscillation({.cells = cells(30)})};
   // the other closure of the surface force (SurfaceForce::consistent), not in the default list
   constexpr auto consistent = SurfaceForce::consistent;
+  if (name == "surface-band") return verify_surface_band({.cells = cells(20)});
   if (name == "laplace-consistent")
     return {verify_laplace({.radius = 1e-3, .cells = cells(20), .surface_force = consistent}),
             verify_laplace({.radius = 1.3e-3, .cells = cells(20), .surface_force = consistent})};

@@ -10,6 +10,7 @@ export module rime.verify;
 export import rime.stepper;
 import rime.particles;
 import rime.kernel;
+import rime.fluid;
 import rime.geometry;
 import rime.thermal;
 import rime.scene;
@@ -45,6 +46,11 @@ std::vector<Verification> verify_hydrostatic(const HydrostaticParams& = {});
 // 2. 2-D Laplace law: a circular drop settles to an inside pressure sigma / R.
 struct LaplaceParams { double radius = 1e-3; int cells = 20; double capillary_times = 4.0; SurfaceForce surface_force = SurfaceForce::shepard; };
 Verification verify_laplace(const LaplaceParams& = {});
+
+// 2b. What the default surface force's Laplace agreement cancels (reported, not judged): the band's
+// curvature under both closures against 1/R and its sum V |n| against 1/2, on the drop at rest.
+struct SurfaceBandParams { double radius = 1e-3; int cells = 20; double capillary_times = 0.25; };
+std::vector<Verification> verify_surface_band(const SurfaceBandParams& = {});
 
 // 3. Mode-2 oscillation of a 2-D drop, r = R (1 + eps cos 2 theta): period 2 pi / omega, omega^2 = 6 sigma/(rho R^3).
 struct OscillationParams { double radius = 1e-3; int cells = 20; double eps = 0.05; double periods = 1.25; SurfaceForce surface_force = SurfaceForce::shepard; };

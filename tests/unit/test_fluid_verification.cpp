@@ -39,6 +39,20 @@ TEST_CASE("the Laplace pressure of the consistent surface force holds at R/dx = 
   for (const auto& v : run_verification("laplace-consistent", 2.0)) check(v);
 }
 
+// The diagnosis behind the default closure's drifting Laplace pressure (README): on the drop at rest the
+// consistent curvature converges to 1/R (R/dx = 10 / 20: 1.132 / 1.037) and sum V |s| to 1/2 (0.480 /
+// 0.489), while the default curvature stays far above (1.565 / 1.390) and sum V |n| near 1/3.
+TEST_CASE("on a drop at rest the consistent curvature converges to 1/R, the default's does not", "[fluid][verification][surface]") {
+  const auto coarse = run_verification("surface-band", 0.5), fine = run_verification("surface-band", 1.0);
+  REQUIRE(coarse.size() == 4);
+  REQUIRE(fine.size() == 4);
+  CHECK(fine[1].error < 0.5 * coarse[1].error);
+  CHECK(fine[1].error < 0.05);
+  CHECK(fine[3].error < coarse[3].error);
+  CHECK(fine[0].measured > 1.2);
+  CHECK(fine[2].measured < 0.4);
+}
+
 TEST_CASE("a mode-2 drop oscillation has the period 2 pi sqrt(rho R^3 / 6 sigma)", "[fluid][verification]") {
   for (const auto& v : run_verification("oscillation")) check(v);
 }
