@@ -144,7 +144,7 @@ void apply_case_text(std::string_view content, const std::string& path, DropletI
     known_keys(path, *t, "surface", {"sigma", "weber", "contact_angle"});
     if (t->contains("sigma") && t->contains("weber")) throw InputError(path + ": give surface.sigma or surface.weber, not both");
     if (t->contains("sigma")) d.sigma = number(path, *t, "surface", "sigma", 0.0, 1.0, true);
-    if (t->contains("weber")) d.sigma = water().rho * d.speed * d.speed * 2.0 * d.radius / number(path, *t, "surface", "weber", 0.0, 1e5, true);
+    if (t->contains("weber")) d.sigma = sigma_for_weber(d, number(path, *t, "surface", "weber", 0.0, 1e5, true));
     if (t->contains("contact_angle")) d.contact_angle_deg = number(path, *t, "surface", "contact_angle", 0.0, 180.0, true, true);
   }
   if (auto* t = root["ice"].as_table()) {  // eq. 31-33

@@ -47,11 +47,11 @@ DropletImpact impact_from(const RunArgs& a) {
   else if (a.preset == "weber") d = weber_case(a.weber > 0.0 ? a.weber : 140.0, a.velocity, a.resolution);
   else throw InputError("case '" + a.preset + "' is not one of hu, chen, copper, weber");
   if (a.preset == "hu" || a.preset == "weber") d.wall_temperature = a.wall_temperature;
-  if (a.weber > 0.0) d.sigma = water().rho * d.speed * d.speed * 2.0 * d.radius / a.weber;
+  if (a.weber > 0.0) d.sigma = sigma_for_weber(d, a.weber);
   if (!a.case_file.empty()) apply_case_file(a.case_file, d);
   if (a.swept == "velocity") d.speed = a.swept_value;
   else if (a.swept == "wall_temperature") d.wall_temperature = a.swept_value;
-  else if (a.swept == "weber") d.sigma = water().rho * d.speed * d.speed * 2.0 * d.radius / a.swept_value;
+  else if (a.swept == "weber") d.sigma = sigma_for_weber(d, a.swept_value);
   if (a.physical_ice) d.ice.enabled = false;
   if (a.flow_only) d.heat = false;
   if (a.particle_shifting >= 0.0) d.particle_shifting = a.particle_shifting;

@@ -88,6 +88,9 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
 // The droplet time R_d / U, s (U floored at 0.1 m/s, so a drop set down at rest still has one).
 inline double droplet_time(const DropletImpact& d) { return d.radius / std::max(d.speed, 0.1); }
 
+// The surface tension that gives d the Weber number We = rho v^2 D / sigma (water's rho, d's speed and D), N/m.
+inline double sigma_for_weber(const DropletImpact& d, double weber) { return water().rho * d.speed * d.speed * 2.0 * d.radius / weber; }
+
 // How the paper's impact studies are run: to 99.9 % frozen, the heat stage from 4 R_d/U (about the
 // time of maximum spreading of a 3-D drop) or once the kinetic energy has fallen to 1 % of its peak.
 // RunOptions::spreading_hold (start at maximum spreading) is off: a 2-D lamella's contact layer lifts
@@ -134,7 +137,7 @@ inline DropletImpact copper_case(double wall_temperature, double speed = 2.0, in
 inline DropletImpact weber_case(double weber, double speed = 2.0, int cells = 20) {
   require(weber > 0.0 && weber < 1e5, "Weber number", weber, "(0, 1e5)");
   DropletImpact d = hu_case(speed, cells);
-  d.sigma = water().rho * speed * speed * 2.0 * d.radius / weber;
+  d.sigma = sigma_for_weber(d, weber);
   return d;
 }
 

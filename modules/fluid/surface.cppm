@@ -90,9 +90,10 @@ template <int D> struct ShepardCurvature {
     s.kappa += c.V(q.j) * (nh[q.j] - nh[q.i]).dot(q.gradWc);
     s.shepard += c.V(q.j) * q.W;
   }
+  // the renormalised sum: div(nhat)_i, negative on a convex surface (nhat points into the liquid)
+  static double divergence(const Context<D>& c, std::size_t i, const Sum& s) { return s.kappa / (s.shepard + c.V(i) * c.W0); }
   Vec<D> acceleration(const Context<D>& c, std::size_t i, const Sum& s) const {
-    const double kappa = s.kappa / (s.shepard + c.V(i) * c.W0);
-    return c.aux.n[i] * (-2.0 * c.k.sigma / c.P.rho[i] * kappa);
+    return c.aux.n[i] * (-2.0 * c.k.sigma / c.P.rho[i] * divergence(c, i, s));
   }
 };
 

@@ -131,7 +131,7 @@ std::vector<Verification> verify_surface_band(const SurfaceBandParams& p) {
       ConsistentCurvature<2>::Sum b;
       for_each_pair(solver.pairs(), P.x, aux, i, [&](const Pair<2>& q) { ShepardCurvature<2>{}(ctx, q, a); ConsistentCurvature<2>{}(ctx, q, b); });
       const double w = ctx.V(i) * aux.n[i].norm();
-      shepard -= w * a.kappa / (a.shepard + ctx.V(i) * ctx.W0);
+      shepard -= w * ShepardCurvature<2>::divergence(ctx, i, a);
       consistent -= w * ConsistentCurvature<2>::divergence(b, aux.n[i].norm());
       n_sum += w;
       s_sum += ctx.V(i) * b.s.norm();

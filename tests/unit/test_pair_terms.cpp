@@ -180,7 +180,7 @@ TEST_CASE("the consistent curvature is exact for a linear normal field on a one-
   const auto c = L.context();
   L.pairs([&](const Pair<2>& q) { ConsistentCurvature<2>{}(c, q, s); ShepardCurvature<2>{}(c, q, shepard); });
   CHECK_THAT(ConsistentCurvature<2>::divergence(s, L.aux.n[0].norm()), WithinRel(A.trace(), 1e-9));
-  const double shepard_div = shepard.kappa / (shepard.shepard + c.V(0) * c.W0);
+  const double shepard_div = ShepardCurvature<2>::divergence(c, 0, shepard);
   CHECK(std::abs(shepard_div / A.trace() - 1.0) > 0.1);
 }
 
