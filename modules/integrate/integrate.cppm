@@ -3,6 +3,7 @@
 export module rime.integrate;
 export import :options;
 export import :solver;
+export import :sweeps;
 export import :heat_steps;
 export import :flow_steps;
 

@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: MIT
+// rime.integrate:sweeps: the neighbour sweeps of one evaluation, in the order Solver::sweeps runs them:
+// walls, correction and colour, normals, curvature, then the rates of every term.
+module;
+#include <cmath>
+#include <cstdint>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+#include <variant>
+#include <vector>
+export module rime.integrate:sweeps;
+import :options;
+import :solver;
+import rime.fluid;
+import rime.thermal;
+import rime.kernel;
+
+namespace rime {
+
+// Sweep 1, wall and ice particles: Adami pressure and (with surface tension) the wetting colour.
+template <int D> template <class Pairs> void Solver<D>::solid_sweep(const Pairs& pairs) {
+  const auto c = context();
+  const WallWetting<D> wet{wetting_threshold(S_.contact_angle_deg)};
+  std::vector<double> p(P_.size()), colour(P_.size());
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    if (!is_solid(P_.kind[i])) return;
+    typename WallPressure<D>::Sum s;
+    double cover = 0.0;
+    if (!search_.still(i))  // else only walls around: both sums stay empty
+      for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) {
+        WallPressure<D>{}(c, q, s);
+        if (P_.kind[q.j] != Kind::wall) cover += c.V(q.j) * q.W;
+      });
+    p[i] = WallPressure<D>::pressure(s);
+    colour[i] = P_.kind[i] == Kind::ice || S_.options.wetting == WettingModel::contact_angle_normal ? 1.0 : wet.colour(cover);
+  });
+  const auto& k = S_.constants;
+  for_each_particle_light(P_.size(), [&](std::size_t i) {
+    if (!is_solid(P_.kind[i])) return;
+    P_.p[i] = p[i];
+    P_.rho[i] = k.rho0 + p[i] / (k.c0 * k.c0);
+    inv_rho_[i] = 1.0 / P_.rho[i];
+    aux_.c[i] = colour[i];
+  });
+}
+
+// Sweep 2: kernel correction matrices (eq. 11) of liquid particles and the smoothed colour (eq. 19).
+template <int D> template <class Pairs> void Solver<D>::colour_sweep(const Pairs& pairs) {
+  const auto c = context();
+  const KernelCorrection<D> correction{S_.options.min_correction_eigenvalue};
+  const bool correct = S_.options.kernel_correction, colour = S_.constants.sigma > 0.0 || S_.options.particle_shifting > 0.0;
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    // a wall with only walls around: no liquid particle reads its cbar or wall normal (nor does the
+    // observer), so they are left as they were
+    if (search_.still(i)) return;
+    Mat<D> B = Mat<D>::Zero();
+    double cbar = colour ? SmoothedColour<D>{}.self(c, i) : 0.0, wall_cover = 0.0;
+    Vec<D> wall_grad = Vec<D>::Zero();
+    for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) {
+      // element by element: Eigen's outer product went through a stack copy of the pair and stalled
+      const double Vj = c.V(q.j);
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) B(a, b) -= q.gradW[a] * q.xij[b] * Vj;
+      if (colour) cbar += SmoothedColour<D>{}(c, q);
+      if (P_.kind[q.j] == Kind::wall) { wall_cover += c.V(q.j) * q.W; wall_grad -= q.gradW * c.V(q.j); }
+    });
+    // within about 2h of a wall: its outward normal, from the gradient of the wall's Shepard sum
+    aux_.wall_normal[i] = wall_cover > 0.05 && wall_grad.norm() > 0.0 ? Vec<D>(wall_grad / wall_grad.norm()) : Vec<D>::Zero();
+    bool fell_back = true;
+    aux_.L[i] = correct && P_.kind[i] == Kind::fluid ? correction.inverse(B, fell_back) : Mat<D>::Identity();
+    aux_.cbar[i] = cbar;
+  });
+}
+
+// Sweep 3, liquid particles: colour gradient and unit normal (eq. 20-21).
+template <int D> template <class Pairs> void Solver<D>::normal_sweep(const Pairs& pairs) {
+  const auto c = context();
+  const double h = S_.constants.h;
+  const bool turn = S_.options.wetting == WettingModel::contact_angle_normal;
+  const ContactAngleNormal<D> contact{S_.contact_angle_deg * pi / 180.0, S_.options.turn_start, S_.options.turn_ramp};
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    Vec<D> n = Vec<D>::Zero();
+    if (P_.kind[i] == Kind::fluid)
+      for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { n += ColourGradient<D>{}(c, q); });
+    Vec<D> nhat = ColourGradient<D>::unit(n, h, S_.options.normal_threshold);
+    if (turn && !nhat.isZero() && !aux_.wall_normal[i].isZero()) {
+      nhat = contact(nhat, aux_.wall_normal[i]);
+      n = nhat * n.norm();
+    }
+    aux_.n[i] = n;
+    aux_.nhat[i] = nhat;
+  });
+}
+
+// Sweep 3b, liquid particles with a valid normal: curvature and surface-tension acceleration (eq. 22-23).
+template <int D> template <class Curvature, class Pairs> void Solver<D>::curvature_sweep(const Pairs& pairs) {
+  const auto c = context();
+  const Curvature curvature{};
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    if (P_.kind[i] != Kind::fluid || aux_.nhat[i].isZero()) { aux_.surface[i] = Vec<D>::Zero(); return; }
+    typename Curvature::Sum s;
+    for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { curvature(c, q, s); });
+    aux_.surface[i] = without_push_into_wall<D>(curvature.acceleration(c, i, s), aux_.wall_normal[i]);
+  });
+}
+
+// Sweep 4: the rates of density, velocity and enthalpy (eq. 12-17, 22-28, 6/14).
+// Laminar viscosity only where mu > 0, surface tension only where sigma > 0, eq. 34 only where beta != 0.
+template <int D> template <class Interface, bool surface, bool viscous, AntiClustering anti, bool xsph, class Pairs> void Solver<D>::rates_sweep(const Pairs& pairs, bool flow) {
+  const auto c = context();
+  const auto& o = S_.options;
+  const auto optional = [](auto on, auto term) {
+    if constexpr (decltype(on)::value) return std::make_tuple(term);
+    else return std::tuple<>{};
+  };
+  const double inverse_W_dx = 1.0 / std::visit([&](const auto& k) { return k.W(S_.constants.dx); }, kernel_);
+  const ParticleShifting<D> shifting{o.particle_shifting, inverse_W_dx};  // a pair term, and a velocity once summed
+  const auto flow_terms = std::tuple_cat(
+      std::make_tuple(Continuity<D>{}, DensityDiffusion<D>{o.delta, S_.constants}, PressureGradient<D>{}, ArtificialViscosity<D>{o.alpha_pi}),
+      optional(std::bool_constant<viscous>{}, LaminarViscosity<D>{}),
+      optional(std::bool_constant<anti == AntiClustering::artificial_stress>{}, ArtificialStress<D>{o.artificial_stress, inverse_W_dx}),
+      optional(std::bool_constant<anti == AntiClustering::shifting>{}, shifting),
+      std::make_tuple(WallRepulsion<D>{}),
+      optional(std::bool_constant<xsph>{}, VelocityCorrection<D>{o.beta_xsph}));
+  const HeatConduction<D, Interface> conduction{};
+  const WorkTerms<D> work{};
+  const bool heat = o.heat, work_on = o.heat && o.work_terms;
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    RateSum<D> s;
+    const bool liquid = P_.kind[i] == Kind::fluid;
+    const bool conducts = heat;  // held particles too: their rate books the heat they take in
+    if (flow && liquid) {
+      for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) __attribute__((always_inline)) {
+        [&]<std::size_t... t>(std::index_sequence<t...>) __attribute__((always_inline)) {
+          (std::get<t>(flow_terms)(c, q, s), ...);
+        }(std::make_index_sequence<std::tuple_size_v<decltype(flow_terms)>>{});
+        if (conducts) conduction(c, q, s);
+        if (work_on) work(c, q, s);
+      });
+      s.dv += S_.constants.g;
+      if constexpr (surface) s.dv += aux_.surface[i];
+      if constexpr (anti == AntiClustering::shifting) s.dx += shifting.velocity(c, i, s);
+    } else if (conducts) {
+      // between two temperature-held particles nothing evolves, and their fluxes cancel in the heat
+      // booked to held particles: most of an isothermal wall has no other pairs
+      const bool held = P_.T_held[i];
+      for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { conduction(c, q, s); },
+                    [&](std::size_t j) { return held && P_.T_held[j]; });
+    }
+    rates_.drho[i] = s.drho;
+    rates_.dv[i] = s.dv;
+    rates_.dx[i] = liquid ? Vec<D>(P_.v[i] + s.dx) : Vec<D>::Zero();
+    rates_.de[i] = conducts ? s.de + s.heat / P_.m_th[i] : 0.0;
+  });
+  double held = 0.0;
+  for (std::size_t i = 0; i < P_.size(); ++i)
+    if (P_.T_held[i]) held += P_.m_th[i] * rates_.de[i];
+  heat_rate_to_held_ = held;
+  bounds_ = stable_bounds(flow);
+}
+
+}  // namespace rime
