@@ -114,36 +114,67 @@ Verification verify_momentum(const MomentumParams& p) {
           !p.surface_tension};
 }
 
-Verification verify_dambreak(const DamBreakParams& p) {
+namespace {
+// Linear interpolation of a sampled record y(t) at t; NaN outside it.
+double sampled_at(const std::vector<double>& t, const std::vector<double>& y, double at) {
+  const auto it = std::lower_bound(t.begin(), t.end(), at);
+  if (it == t.begin() || it == t.end()) return std::numeric_limits<double>::quiet_NaN();
+  const auto k = static_cast<std::size_t>(it - t.begin());
+  return y[k - 1] + (y[k] - y[k - 1]) * (at - t[k - 1]) / (t[k] - t[k - 1]);
+}
+
+struct Worst { double error = 0.0, at = 0.0; };
+// The largest relative miss of the record against rows (time column t_col, value column y_col) up to t_end.
+Worst worst_miss(const std::vector<std::vector<double>>& rows, std::size_t t_col, std::size_t y_col, double t_end,
+                 const std::vector<double>& t, const std::vector<double>& y) {
+  Worst w;
+  for (const auto& r : rows) {
+    const double at = r[t_col], model = at <= t_end ? sampled_at(t, y, at) : std::numeric_limits<double>::quiet_NaN();
+    if (!std::isfinite(model)) continue;
+    if (const double e = std::abs(model - r[y_col]) / r[y_col]; e > w.error) w = {e, at};
+  }
+  return w;
+}
+}  // namespace
+
+std::vector<Verification> verify_dambreak(const DamBreakParams& p) {
   const double a = p.a, dx = a / p.cells;
   const Case<2> c = dam_break_case({.a = a, .dx = dx, .tank = 5.0, .walls = 2.5, .peer_matched = p.peer_matched});
   const double tscale = std::sqrt(2.0 * c.gravity / a);
-  const auto rows = read_csv(p.data_dir + "/dambreak_front_martin_moyce_1952.csv");
   RunOptions o;
   o.t_end = p.T_end / tscale;
   o.every = 0.02 / tscale;
-  std::vector<double> T, Z;
+  // Z: the outermost liquid particle / a; H: the highest one within a spacing of the back wall / 2a
+  std::vector<double> T, Z, H;
   for (const auto& s : simulate(c, o)) {
-    double front = 0.0;
-    for (std::size_t i = 0; i < s.x.size(); ++i) if (s.kind[i] == Kind::fluid) front = std::max(front, s.x[i][0]);
+    double front = 0.0, column = 0.0;
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (s.kind[i] != Kind::fluid) continue;
+      front = std::max(front, s.x[i][0]);
+      if (s.x[i][0] < dx) column = std::max(column, s.x[i][1]);
+    }
     T.push_back(s.t * tscale);
     Z.push_back((front + 0.5 * dx) / a);
+    H.push_back((column + 0.5 * dx) / (2.0 * a));
   }
-  double worst = 0.0, worst_T = 0.0;
-  for (const auto& r : rows) {
-    if (r[1] > p.T_end) continue;
-    const auto it = std::lower_bound(T.begin(), T.end(), r[1]);
-    if (it == T.begin() || it == T.end()) continue;
-    const std::size_t k = static_cast<std::size_t>(it - T.begin());
-    const double z = Z[k - 1] + (Z[k] - Z[k - 1]) * (r[1] - T[k - 1]) / (T[k] - T[k - 1]);
-    const double err = std::abs(z - r[2]) / r[2];
-    if (err > worst) { worst = err; worst_T = r[1]; }
-  }
-  return {p.peer_matched ? "dambreak-peer" : "dambreak", "surge front Z = x/a, worst relative error for T <= " + fmt_num(p.T_end), worst, 0.0,
-          worst, 0.10,
-          "a/dx = " + std::to_string(p.cells) + ", Martin & Moyce 1952 (both column sizes), worst at T = " + fmt_num(worst_T) +
-              (p.peer_matched ? "; DualSPHysics' configuration (Wendland C2, Verlet) as in bench/, reported, not judged" : ""),
-          !p.peer_matched};
+  const std::string where = "a/dx = " + std::to_string(p.cells) +
+                            (p.peer_matched ? "; DualSPHysics' configuration (Wendland C2, Verlet) as in bench/, reported, not judged" : "");
+  const bool judged = !p.peer_matched;
+  const std::string suffix = p.peer_matched ? "-peer" : "";
+  const auto front_mm = worst_miss(read_csv(p.data_dir + "/dambreak_front_martin_moyce_1952.csv"), 1, 2, p.T_end, T, Z);
+  const auto front_ko = worst_miss(read_csv(p.data_dir + "/dambreak_front_koshizuka_oka_1996.csv"), 0, 1, p.T_end, T, Z);
+  // the height table is in tau = t sqrt(g / a) = T / sqrt(2)
+  std::vector<double> tau(T.size());
+  std::transform(T.begin(), T.end(), tau.begin(), [](double x) { return x / std::sqrt(2.0); });
+  const auto height = worst_miss(read_csv(p.data_dir + "/dambreak_height_martin_moyce_1952.csv"), 0, 1, p.T_end / std::sqrt(2.0), tau, H);
+  return {
+      {"dambreak" + suffix, "surge front Z = x/a, worst relative error for T <= " + fmt_num(p.T_end), front_mm.error, 0.0, front_mm.error, 0.10,
+       where + ", Martin & Moyce 1952 (both column sizes), worst at T = " + fmt_num(front_mm.at), judged},
+      {"dambreak-front-ko" + suffix, "surge front Z = x/L, worst relative error for T <= " + fmt_num(p.T_end), front_ko.error, 0.0,
+       front_ko.error, 0.10, where + ", Koshizuka & Oka 1996, worst at T = " + fmt_num(front_ko.at), judged},
+      {"dambreak-height" + suffix, "residual column height at the back wall / 2a, worst relative error for T <= " + fmt_num(p.T_end),
+       height.error, 0.0, height.error, 0.10, where + ", Martin & Moyce 1952 (2.25 in), worst at tau = t sqrt(g/a) = " + fmt_num(height.at),
+       judged}};
 }
 
 Verification verify_no_penetration(const PenetrationParams& p) {

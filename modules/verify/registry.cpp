@@ -46,9 +46,11 @@ std::vector<Verification> run_verification(const std::string& name, double scale
   if (name == "momentum")
     return {verify_momentum({.cells = cells(15)}), verify_momentum({.cells = cells(15), .surface_tension = true}),
             verify_momentum({.cells = cells(15), .kernel_correction = false, .surface_tension = true})};
-  if (name == "dambreak")
-    return {verify_dambreak({.cells = cells(20), .data_dir = data_dir}),
-            verify_dambreak({.cells = cells(20), .data_dir = data_dir, .peer_matched = true})};
+  if (name == "dambreak") {
+    auto results = verify_dambreak({.cells = cells(20), .data_dir = data_dir});
+    results.push_back(verify_dambreak({.cells = cells(20), .data_dir = data_dir, .peer_matched = true}).front());
+    return results;
+  }
   if (name == "no-penetration") return {verify_no_penetration({.cells = cells(10)})};
   if (name == "early-spreading")
     return {verify_early_spreading({.cells = cells(40)}), verify_early_spreading({.cells = cells(40), .speed = 2.0})};

@@ -76,11 +76,13 @@ Verification verify_film_at_rest(const FilmAtRestParams& = {});
 struct MomentumParams { double radius = 1e-3; int cells = 15; double t_end = 2e-3; bool kernel_correction = true; bool surface_tension = false; };
 Verification verify_momentum(const MomentumParams& = {});
 
-// 6. Dam break (a x 2a column): surge front against Martin & Moyce (1952) up to T = t sqrt(2g/a) = 3.
-// peer_matched: the configuration of the DualSPHysics benchmark (DamBreak::peer_matched), reported, not judged:
-// its front runs 16 % ahead of the data at T = 1.2 (a/dx = 20), with either integrator.
+// 6. Dam break (a x 2a column) up to T = t sqrt(2g/a) = 3: the surge front against Martin & Moyce (1952)
+// and Koshizuka & Oka (1996), and the residual column's height at the back wall against Martin & Moyce's
+// table, each within 10 %; one run, three results in that order. peer_matched: the configuration of the
+// DualSPHysics benchmark (DamBreak::peer_matched), reported, not judged: its front runs 16 % ahead of
+// Martin & Moyce at T = 1.2 (a/dx = 20), with either integrator.
 struct DamBreakParams { double a = 0.1; int cells = 20; double T_end = 3.0; std::string data_dir = "data"; bool peer_matched = false; };
-Verification verify_dambreak(const DamBreakParams& = {});
+std::vector<Verification> verify_dambreak(const DamBreakParams& = {});
 
 // 7. In a 2 m/s impact no liquid particle gets below the wall's top layer.
 struct PenetrationParams { double radius = 1.3e-3; int cells = 10; double speed = 2.0; double t_end = 1.5e-3; };

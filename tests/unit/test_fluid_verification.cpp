@@ -84,7 +84,7 @@ TEST_CASE("linear momentum is conserved to round-off without surface tension", "
   for (const auto& v : run_verification("momentum")) check(v);
 }
 
-TEST_CASE("the dam-break surge front follows Martin and Moyce (1952)", "[fluid][verification]") {
+TEST_CASE("the dam break follows the experiments: surge front (Martin & Moyce 1952, Koshizuka & Oka 1996) and residual column", "[fluid][verification]") {
   for (const auto& v : run_verification("dambreak", 1.0, data_dir())) check(v);
 }
 
