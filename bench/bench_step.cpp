@@ -60,9 +60,11 @@ Resident resident_bytes() {
 
 void BM_FlowStep(benchmark::State& state) {
   const long config = state.range(1);
-  // the peak above what was resident before: the resident size after the first step moved with where
-  // malloc put the set-up's temporaries (608 against 907 B a particle for the same process peak)
-  const double before = resident_bytes().now;
+  // the peak above what was resident before the first set-up: the resident size after the first step
+  // moved with where malloc put the set-up's temporaries (608 against 907 B a particle for the same process
+  // peak), and Google Benchmark calls this function more than once, each time with the last solver's freed
+  // memory still resident (read then: 650 against 872 B by /usr/bin/time). So one size a process.
+  static const double before = resident_bytes().now;
   auto solver = std::make_unique<Solver<2>>(make_setup(dam_break(state.range(0), config)));
   solver->step();  // every buffer allocated
   for (auto _ : state) solver->step();
