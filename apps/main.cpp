@@ -2,6 +2,7 @@
 // rime: run cases, sweep the paper's studies, and verify the model. Exit codes: 0 ok, 1 failure, 2 bad input.
 #include "commands.hpp"
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <vector>
@@ -9,6 +10,18 @@
 import rime;
 
 namespace {
+// "> 0", for the options whose 0 would read as "not given"; a value that is no number is left to the
+// option's own conversion, which names it
+CLI::Validator positive() {
+  return CLI::Validator(
+      [](std::string& value) {
+        char* end = nullptr;
+        const double x = std::strtod(value.c_str(), &end);
+        return end != value.c_str() && *end == '\0' && !(x > 0.0) ? "must be > 0, got " + value : std::string{};
+      },
+      "> 0");
+}
+
 void add_checkpoint_options(CLI::App* c, rime::app::RunArgs& r) {
   c->add_option("--checkpoint-steps", r.checkpoint_steps, "write a checkpoint every N steps (0: off)")->check(CLI::Range(0L, 1000000000L));
   c->add_option("--checkpoint-seconds", r.checkpoint_seconds, "write a checkpoint every T s of wall time (0: off)")->check(CLI::Range(0.0, 1e7));
@@ -23,8 +36,11 @@ void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
   c->add_option("--resolution", r.resolution, "droplet radius / particle spacing")->check(CLI::Range(4, 400));
   c->add_option("--dimensions", r.dimensions, "2 (the paper's setting) or 3")->check(CLI::IsMember({2, 3}));
   c->add_option("--t-end", r.t_end, "end time, s (a run stops once frozen)")->check(CLI::Range(1e-6, 1e4));
-  auto* until = c->add_option("--flow-until", r.flow_until, "latest start of the heat stage, s (default 4 R/U)")->check(CLI::Range(0.0, 1e4));
-  c->add_option("--flow-times", r.flow_times, "the same in droplet times R/U (default 4)")->check(CLI::Range(0.0, 1e3))->excludes(until);
+  // > 0: a zero here used to mean "not given" and ran the default 4 R/U
+  auto* until = c->add_option("--flow-until", r.flow_until, "latest start of the heat stage, s (default 4 R/U)")
+                    ->check(positive())->check(CLI::Range(0.0, 1e4));
+  c->add_option("--flow-times", r.flow_times, "the same in droplet times R/U (default 4)")
+      ->check(positive())->check(CLI::Range(0.0, 1e3))->excludes(until);
   c->add_option("--every", r.every, "field snapshot interval in the flow stage, s")->check(CLI::Range(1e-7, 1.0));
   c->add_option("--out", r.out, "output directory");
   c->add_flag("--quiet", r.quiet, "no progress lines");

@@ -16,3 +16,6 @@ awk -F, 'END { exit !($1 >= 0.0013 && $1 < 0.00132) }' "$out/run.csv"
 # ... and is either that or --flow-until, not both
 if "$rime" run --case hu --resolution 4 --flow-only --flow-times 2 --flow-until 0.001 --quiet --out "$out" 2> "$out.err"; then exit 1; fi
 grep -q "excludes" "$out.err"
+# a flow stage of no length is refused (0 had run the default 4 R/U)
+if "$rime" run --case hu --resolution 4 --flow-only --flow-times 0 --quiet --out "$out" 2> "$out.err"; then exit 1; fi
+grep -q "flow-times" "$out.err"
