@@ -139,6 +139,22 @@ template <int D> struct ConsistentCurvature {
   }
 };
 
+// The consistent closure's curvature and weight along the colour normal (SurfaceForce::consistent_normal,
+// an option): a = -(2 sigma / rho_i) div(nhat)_i |s_i| n_i / |n_i|. On a smooth free surface s_i is
+// parallel to n_i and this is the consistent force; where they part, at a contact line (s_i sums over
+// the wall's particles with the plain gradient, n_i is the corrected gradient of the smoothed colour in
+// which walls count as liquid), the force keeps to eq. 23's direction. Measured (R/dx = 20): static
+// angles 56.3 / 92.4 / 122.1 deg for 60 / 90 / 120 (along s_i: 58.5 / 94.4 / 134.0); the s_i . n_i
+// weight in place of |s_i| gives 114.6 deg at 120 and a mode-2 period 5.1 % long (3.6 % with |s_i|).
+template <int D> struct ConsistentNormalCurvature : ConsistentCurvature<D> {
+  using typename ConsistentCurvature<D>::Sum;
+  Vec<D> acceleration(const Context<D>& c, std::size_t i, const Sum& s) const {
+    const Vec<D>& n = c.aux.n[i];  // |n_i| > epsilon / h: the sweep runs only where nhat_i is valid
+    const double a = -2.0 * c.k.sigma / c.P.rho[i] * ConsistentCurvature<D>::divergence(s, n.norm());
+    return n * (a * s.s.norm() / n.norm());
+  }
+};
+
 // Next to a wall, the part of the surface force that pushes into the wall is taken by the wall's
 // reaction (without this, contact-line particles at angles below 90 degrees are driven through the wall).
 template <int D> Vec<D> without_push_into_wall(Vec<D> a, const Vec<D>& n_w) {

@@ -17,8 +17,9 @@ enum class InterfaceConductance { harmonic, arithmetic };
 enum class WettingModel { paper, contact_angle_normal };
 // How eq. 22-23's force is closed in a single-phase drop (rime.fluid:surface): shepard, the doubled
 // colour-gradient force with Morris' renormalised curvature (rime up to session 15); consistent, the
-// force along the pressure term's own free-surface gradient with a first-moment corrected curvature.
-enum class SurfaceForce { shepard, consistent };
+// force along the pressure term's own free-surface gradient with a first-moment corrected curvature;
+// consistent_normal, that curvature and weight along the colour normal (session 18).
+enum class SurfaceForce { shepard, consistent, consistent_normal };
 // predictor_corrector: the paper's eq. 35-36, two force evaluations a step. verlet: Monaghan's (1989)
 // leapfrog as DualSPHysics steps it, one evaluation a step, q^{n+1} = q^{n-1} + 2 dt rate^n with a
 // first-order step q^{n+1} = q^n + dt rate^n every verlet_euler_every steps to keep the two chains

@@ -229,8 +229,11 @@ template <int D> template <class Pairs> void Solver<D>::sweeps(const Pairs& pair
       const Stopwatch watch(times_.normal_sweep);  // normals and, with surface tension, the curvature
       normal_sweep(pairs);
       if (k.sigma > 0.0) {
-        if (S_.options.surface_force == SurfaceForce::consistent) curvature_sweep<ConsistentCurvature<D>>(pairs);
-        else curvature_sweep<ShepardCurvature<D>>(pairs);
+        switch (S_.options.surface_force) {
+          case SurfaceForce::shepard: curvature_sweep<ShepardCurvature<D>>(pairs); break;
+          case SurfaceForce::consistent: curvature_sweep<ConsistentCurvature<D>>(pairs); break;
+          case SurfaceForce::consistent_normal: curvature_sweep<ConsistentNormalCurvature<D>>(pairs); break;
+        }
       }
     }
   }

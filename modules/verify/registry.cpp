@@ -14,34 +14,40 @@ std::vector<std::string> verification_names() {
           "latent-plateau", "heat-schemes"};
 }
 
+namespace {
+// The cases that judge the surface force, for one closure of it (`f`); the cases of the other closures
+// carry its suffix (form_suffix): laplace-consistent, contact-angle-consistent-normal, ...
+std::vector<Verification> surface_cases(const std::string& base, SurfaceForce f, const auto& cells) {
+  if (base == "laplace")
+    return {verify_laplace({.radius = 1e-3, .cells = cells(20), .surface_force = f}),
+            verify_laplace({.radius = 1.3e-3, .cells = cells(20), .surface_force = f})};
+  if (base == "oscillation") return {verify_oscillation({.cells = cells(30), .surface_force = f})};
+  if (base == "contact-angle") {
+    std::vector<Verification> v;
+    for (double theta : {60.0, 90.0, 120.0}) v.push_back(verify_contact_angle({.cells = cells(20), .theta_deg = theta, .surface_force = f}));
+    if (f == SurfaceForce::shepard)
+      v.push_back(verify_contact_angle({.cells = cells(20), .theta_deg = 90.0, .wetting = WettingModel::paper}));
+    return v;
+  }
+  // the film cases are set in spacings (their thickness in spacings is what they test): no scale
+  if (base == "contact-line-force") {
+    std::vector<Verification> v;
+    for (double theta : {60.0, 90.0, 120.0}) v.push_back(verify_contact_line_force({.theta_deg = theta, .surface_force = f}));
+    return v;
+  }
+  return {};
+}
+}  // namespace
+
 std::vector<Verification> run_verification(const std::string& name, double scale, const std::string& data_dir) {
   auto cells = [scale](int n) { return static_cast<int>(std::lround(n * scale)); };
   if (name == "hydrostatic") return verify_hydrostatic({.cells = cells(20)});
-  if (name == "laplace") return {verify_laplace({.radius = 1e-3, .cells = cells(20)}), verify_laplace({.radius = 1.3e-3, .cells = cells(20)})};
-  if (name == "oscillation") return {verify_oscillation({.cells = cells(30)})};
-  // the other closure of the surface force (SurfaceForce::consistent), not in the default list
-  constexpr auto consistent = SurfaceForce::consistent;
   if (name == "surface-band") return verify_surface_band({.cells = cells(20)});
-  if (name == "laplace-consistent")
-    return {verify_laplace({.radius = 1e-3, .cells = cells(20), .surface_force = consistent}),
-            verify_laplace({.radius = 1.3e-3, .cells = cells(20), .surface_force = consistent})};
-  if (name == "oscillation-consistent") return {verify_oscillation({.cells = cells(30), .surface_force = consistent})};
-  if (name == "contact-angle-consistent")
-    return {verify_contact_angle({.cells = cells(20), .theta_deg = 60.0, .surface_force = consistent}),
-            verify_contact_angle({.cells = cells(20), .theta_deg = 90.0, .surface_force = consistent}),
-            verify_contact_angle({.cells = cells(20), .theta_deg = 120.0, .surface_force = consistent})};
-  if (name == "contact-line-force-consistent")
-    return {verify_contact_line_force({.theta_deg = 60.0, .surface_force = consistent}),
-            verify_contact_line_force({.theta_deg = 90.0, .surface_force = consistent}),
-            verify_contact_line_force({.theta_deg = 120.0, .surface_force = consistent})};
-  if (name == "contact-angle")
-    return {verify_contact_angle({.cells = cells(20), .theta_deg = 60.0}), verify_contact_angle({.cells = cells(20), .theta_deg = 90.0}),
-            verify_contact_angle({.cells = cells(20), .theta_deg = 120.0}),
-            verify_contact_angle({.cells = cells(20), .theta_deg = 90.0, .wetting = WettingModel::paper})};
-  // the film cases are set in spacings (their thickness in spacings is what they test): no scale
-  if (name == "contact-line-force")
-    return {verify_contact_line_force({.theta_deg = 60.0}), verify_contact_line_force({.theta_deg = 90.0}),
-            verify_contact_line_force({.theta_deg = 120.0})};
+  for (SurfaceForce f : {SurfaceForce::consistent_normal, SurfaceForce::consistent, SurfaceForce::shepard}) {
+    const std::string suffix = form_suffix(f);
+    if (name.size() < suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    if (auto v = surface_cases(name.substr(0, name.size() - suffix.size()), f, cells); !v.empty()) return v;
+  }
   if (name == "film-at-rest") return {verify_film_at_rest({.layers = 2}), verify_film_at_rest({.layers = 4})};
   if (name == "momentum")
     return {verify_momentum({.cells = cells(15)}), verify_momentum({.cells = cells(15), .surface_tension = true}),

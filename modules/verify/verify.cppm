@@ -152,5 +152,7 @@ inline std::string fmt_num(double v) {
   return s.str();
 }
 // A case's name gets this for the non-default surface force, so both forms can sit in one table.
-inline std::string form_suffix(SurfaceForce f) { return f == SurfaceForce::consistent ? "-consistent" : ""; }
+inline std::string form_suffix(SurfaceForce f) {
+  return f == SurfaceForce::consistent ? "-consistent" : f == SurfaceForce::consistent_normal ? "-consistent-normal" : "";
+}
 }  // namespace rime

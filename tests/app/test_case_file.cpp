@@ -79,6 +79,7 @@ TEST_CASE("particle shifting is read from [numerics]", "[case-file]") {
   CHECK(parse("[numerics]\nparticle_shifting = 1.5\n").particle_shifting == 1.5);
   CHECK_THAT(error_of("[numerics]\nparticle_shifting = 7\n"), ContainsSubstring("numerics.particle_shifting = 7.000000 is out of range"));
   CHECK(parse("[numerics]\nsurface_force = \"consistent\"\n").surface_force == SurfaceForce::consistent);
+  CHECK(parse("[numerics]\nsurface_force = \"consistent_normal\"\n").surface_force == SurfaceForce::consistent_normal);
   CHECK(parse("").surface_force == SurfaceForce::shepard);
 }
 

@@ -39,6 +39,19 @@ TEST_CASE("the Laplace pressure of the consistent surface force holds at R/dx = 
   for (const auto& v : run_verification("laplace-consistent", 2.0)) check(v);
 }
 
+// The consistent curvature and weight along the colour normal (SurfaceForce::consistent_normal, an
+// option): the 120-degree angle the consistent closure misses (134.0 deg) and the Laplace law at the CI
+// resolution. Measured: 122.1 deg; +3.5 / +3.5 % (R = 1 / 1.3 mm).
+TEST_CASE("the surface force along the colour normal holds the 120-degree angle and the Laplace law", "[fluid][verification][surface]") {
+  check(verify_contact_angle({.cells = 20, .theta_deg = 120.0, .surface_force = SurfaceForce::consistent_normal}));
+  for (const auto& v : run_verification("laplace-consistent-normal")) check(v);
+}
+
+// Its convergence: +12.0 / +3.5 / -2.0 % at R/dx = 10 / 20 / 40 (1.3 mm: +12.1 / +3.5 / -2.5 %): passes.
+TEST_CASE("the Laplace pressure of the surface force along the colour normal holds at R/dx = 40", "[.][fluid][convergence]") {
+  for (const auto& v : run_verification("laplace-consistent-normal", 2.0)) check(v);
+}
+
 // The diagnosis behind the default closure's drifting Laplace pressure (README): on the drop at rest the
 // consistent curvature converges to 1/R (R/dx = 10 / 20: 1.132 / 1.037) and sum V |s| to 1/2 (0.480 /
 // 0.489), while the default curvature stays far above (1.565 / 1.390) and sum V |n| near 1/3.

@@ -2,6 +2,7 @@
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_floating_point.hpp>
 #include <cmath>
+#include <numbers>
 #include <vector>
 import rime;
 
@@ -216,4 +217,30 @@ TEST_CASE("the consistent surface force balances the pressure term at P = sigma 
   const Vec<2> a = ConsistentCurvature<2>{}.acceleration(c, 0, s);
   CHECK(a[1] < 0.0);  // into the liquid
   CHECK((r.dv + a).norm() < 1e-12 * a.norm());
+}
+
+// The colour-normal closure (SurfaceForce::consistent_normal) has the consistent force's size and eq. 23's
+// direction: the same push where s_i and n_i agree (here on a circle's normal field), and along n_i, not
+// s_i, where they part (as at a contact line, where n_i is turned by the wall's colour).
+TEST_CASE("the colour-normal surface force is the consistent one turned onto the colour normal", "[unit][fluid][surface]") {
+  HalfLattice L;
+  const double R = 1e-3;
+  const Vec<2> centre(0.0, -R);
+  for (std::size_t j = 0; j < L.P.size(); ++j) {
+    L.aux.nhat[j] = -(L.P.x[j] - centre).normalized();
+    L.aux.n[j] = L.aux.nhat[j] * 2000.0;
+  }
+  ConsistentCurvature<2>::Sum s;
+  const auto c = L.context();
+  L.pairs([&](const Pair<2>& q) { ConsistentCurvature<2>{}(c, q, s); });
+  const Vec<2> consistent = ConsistentCurvature<2>{}.acceleration(c, 0, s);
+  const Vec<2> along_n = ConsistentNormalCurvature<2>{}.acceleration(c, 0, s);
+  CHECK((along_n - consistent).norm() < 1e-12 * consistent.norm());
+
+  const double tilt = 10.0 * std::numbers::pi / 180.0;
+  L.aux.n[0] = Vec<2>(std::sin(tilt), -std::cos(tilt)) * 2000.0;  // same |n_0|: the curvature's floor is unchanged
+  const Vec<2> turned = ConsistentNormalCurvature<2>{}.acceleration(L.context(), 0, s);
+  CHECK_THAT(turned.norm(), WithinRel(consistent.norm(), 1e-12));
+  CHECK(std::abs(turned.normalized().dot(L.aux.n[0].normalized())) > 1.0 - 1e-12);
+  CHECK(std::abs(turned.normalized().dot(consistent.normalized())) < std::cos(0.5 * tilt));
 }
