@@ -47,7 +47,8 @@ TEST_CASE("the surface force along the colour normal holds the 120-degree angle 
   for (const auto& v : run_verification("laplace-consistent-normal")) check(v);
 }
 
-// Its convergence: +12.0 / +3.5 / -2.0 % at R/dx = 10 / 20 / 40 (1.3 mm: +12.1 / +3.5 / -2.5 %): passes.
+// Its convergence: +12.0 / +3.5 / -2.0 / -4.4 % at R/dx = 10 / 20 / 40 / 80 (1.3 mm: +12.1 / +3.5 / -2.5 /
+// -3.4 %): passes at 40, but still falls at 80.
 TEST_CASE("the Laplace pressure of the surface force along the colour normal holds at R/dx = 40", "[.][fluid][convergence]") {
   for (const auto& v : run_verification("laplace-consistent-normal", 2.0)) check(v);
 }
