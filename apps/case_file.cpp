@@ -160,8 +160,7 @@ void apply_case_text(std::string_view content, const std::string& path, DropletI
     if (t->contains("gap")) d.gap = number(path, *t, "numerics", "gap", 0.0, 100.0);
     if (t->contains("artificial_stress")) d.artificial_stress = number(path, *t, "numerics", "artificial_stress", 0.0, 0.8);
     if (t->contains("particle_shifting")) d.particle_shifting = number(path, *t, "numerics", "particle_shifting", 0.0, 6.0);
-    if (t->contains("surface_force"))
-    {
+    if (t->contains("surface_force")) {
       const auto form = text(path, *t, "numerics", "surface_force", {"shepard", "consistent", "consistent_normal"});
       d.surface_force = form == "consistent" ? SurfaceForce::consistent
                       : form == "consistent_normal" ? SurfaceForce::consistent_normal : SurfaceForce::shepard;

@@ -144,7 +144,7 @@ template <int D> struct ConsistentCurvature {
 // parallel to n_i and this is the consistent force; where they part, at a contact line (s_i sums over
 // the wall's particles with the plain gradient, n_i is the corrected gradient of the smoothed colour in
 // which walls count as liquid), the force keeps to eq. 23's direction. Measured (R/dx = 20): static
-// angles 56.3 / 92.4 / 122.1 deg for 60 / 90 / 120 (along s_i: 58.5 / 94.4 / 134.0); the s_i . n_i
+// angles 56.3 / 92.4 / 121.2 deg for 60 / 90 / 120 (along s_i: 58.5 / 94.4 / 134.0); the s_i . n_i
 // weight in place of |s_i| gives 114.6 deg at 120 and a mode-2 period 5.1 % long (3.6 % with |s_i|).
 template <int D> struct ConsistentNormalCurvature : ConsistentCurvature<D> {
   using typename ConsistentCurvature<D>::Sum;

@@ -151,7 +151,7 @@ inline std::string fmt_num(double v) {
   s << v;
   return s.str();
 }
-// A case's name gets this for the non-default surface force, so both forms can sit in one table.
+// A case's name gets this for a non-default surface force, so all closures can sit in one table.
 inline std::string form_suffix(SurfaceForce f) {
   return f == SurfaceForce::consistent ? "-consistent" : f == SurfaceForce::consistent_normal ? "-consistent-normal" : "";
 }

@@ -41,7 +41,7 @@ TEST_CASE("the Laplace pressure of the consistent surface force holds at R/dx = 
 
 // The consistent curvature and weight along the colour normal (SurfaceForce::consistent_normal, an
 // option): the 120-degree angle the consistent closure misses (134.0 deg) and the Laplace law at the CI
-// resolution. Measured: 122.1 deg; +3.5 / +3.5 % (R = 1 / 1.3 mm).
+// resolution. Measured: 121.2 deg; +3.5 / +3.5 % (R = 1 / 1.3 mm).
 TEST_CASE("the surface force along the colour normal holds the 120-degree angle and the Laplace law", "[fluid][verification][surface]") {
   check(verify_contact_angle({.cells = 20, .theta_deg = 120.0, .surface_force = SurfaceForce::consistent_normal}));
   for (const auto& v : run_verification("laplace-consistent-normal")) check(v);

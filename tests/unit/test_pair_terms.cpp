@@ -221,7 +221,7 @@ TEST_CASE("the consistent surface force balances the pressure term at P = sigma 
 
 // The colour-normal closure (SurfaceForce::consistent_normal) has the consistent force's size and eq. 23's
 // direction: the same push where s_i and n_i agree (here on a circle's normal field), and along n_i, not
-// s_i, where they part (as at a contact line, where n_i is turned by the wall's colour).
+// s_i, where they part (as at a contact line, where the wall's colour bends n_i).
 TEST_CASE("the colour-normal surface force is the consistent one turned onto the colour normal", "[unit][fluid][surface]") {
   HalfLattice L;
   const double R = 1e-3;
