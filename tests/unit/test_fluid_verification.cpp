@@ -27,9 +27,9 @@ TEST_CASE("a circular drop settles to the 2-D Laplace pressure sigma/R", "[fluid
   for (const auto& v : run_verification("laplace")) check(v);
 }
 
-// Not converged with the default closure of the surface force: +10.2 / -1.7 / -8.2 % at R/dx = 10 / 20 / 40
-// (the curvature's excess and the band's missing |n| cancel at 20 only, README). Hidden (4 min; not
-// tagged [verification], whose ctest spec would select it): rime_unit "[convergence]". Fails.
+// Not converged with the default closure of the surface force: +10.2 / -1.7 / -8.2 / -9.2 % at
+// R/dx = 10 / 20 / 40 / 80 (the curvature's excess and the band's missing |n| cancel at 20 only, README).
+// Hidden (4 min; not tagged [verification], whose ctest spec would select it): rime_unit "[convergence]". Fails.
 TEST_CASE("the Laplace pressure holds at R/dx = 40", "[.][fluid][convergence][!mayfail]") {
   for (const auto& v : run_verification("laplace", 2.0)) check(v);
 }
