@@ -163,6 +163,17 @@ struct HalfLattice {
     }
   }
 };
+
+// normals of a circle of radius R through the particle, centred below it
+HalfLattice on_circle(double R) {
+  HalfLattice L;
+  const Vec<2> centre(0.0, -R);
+  for (std::size_t j = 0; j < L.P.size(); ++j) {
+    L.aux.nhat[j] = -(L.P.x[j] - centre).normalized();
+    L.aux.n[j] = L.aux.nhat[j] * 2000.0;
+  }
+  return L;
+}
 }  // namespace
 
 // The consistent closure's curvature is the divergence of nhat with the first-moment correction over
@@ -189,15 +200,6 @@ TEST_CASE("the consistent curvature is exact for a linear normal field on a one-
 // term's push on a free-surface particle and the surface force cancel, on any arrangement. The one-sided
 // fit of a curved normal field is first order in h / R.
 TEST_CASE("the consistent surface force balances the pressure term at P = sigma kappa", "[unit][fluid][surface]") {
-  auto on_circle = [](double R) {  // normals of a circle of radius R through the particle, centred below it
-    HalfLattice L;
-    const Vec<2> centre(0.0, -R);
-    for (std::size_t j = 0; j < L.P.size(); ++j) {
-      L.aux.nhat[j] = -(L.P.x[j] - centre).normalized();
-      L.aux.n[j] = L.aux.nhat[j] * 2000.0;
-    }
-    return L;
-  };
   auto curvature = [](const HalfLattice& L, ConsistentCurvature<2>::Sum& s) {
     const auto c = L.context();
     L.pairs([&](const Pair<2>& q) { ConsistentCurvature<2>{}(c, q, s); });
@@ -223,13 +225,7 @@ TEST_CASE("the consistent surface force balances the pressure term at P = sigma 
 // direction: the same push where s_i and n_i agree (here on a circle's normal field), and along n_i, not
 // s_i, where they part (as at a contact line, where the wall's colour bends n_i).
 TEST_CASE("the colour-normal surface force is the consistent one turned onto the colour normal", "[unit][fluid][surface]") {
-  HalfLattice L;
-  const double R = 1e-3;
-  const Vec<2> centre(0.0, -R);
-  for (std::size_t j = 0; j < L.P.size(); ++j) {
-    L.aux.nhat[j] = -(L.P.x[j] - centre).normalized();
-    L.aux.n[j] = L.aux.nhat[j] * 2000.0;
-  }
+  HalfLattice L = on_circle(1e-3);
   ConsistentCurvature<2>::Sum s;
   const auto c = L.context();
   L.pairs([&](const Pair<2>& q) { ConsistentCurvature<2>{}(c, q, s); });
