@@ -4,7 +4,9 @@
 #include <catch2/catch_test_macros.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
 import rime;
 
 using namespace rime;
@@ -12,9 +14,39 @@ using namespace rime;
 namespace {
 struct Outcome {
   double beta_max = 0.0, icing_time = std::numeric_limits<double>::quiet_NaN();
-  double first_frozen_height = -1.0, first_frozen_lateral = -1.0, bottom_layer_width = 0.0;
+  double first_frozen_height = -1.0;
   bool frozen_fraction_monotone = true, wall_crossed = false, mass_conserved = true;
   long liquid_at_heat_start = -1, close_pairs_at_heat_start = 0;  // liquid pairs closer than dx/2
+  // median time, s, at which the contact layer's particles (centres within dx of the wall at the heat-stage
+  // start) freeze, in its inner and outer half (lateral position below / above half the wetted half-width)
+  double bottom_inner_median = std::numeric_limits<double>::quiet_NaN(), bottom_outer_median = bottom_inner_median;
+};
+
+// The contact layer at the heat-stage start, and when each of its particles froze (infinity: not yet).
+struct ContactLayer {
+  std::vector<std::uint32_t> id;
+  std::vector<double> lateral, frozen_at;  // lateral: |x| / wetted half-width
+  void track(const Snapshot<2>& s, double dx, double R) {
+    if (id.empty())
+      for (std::size_t i = 0; i < s.x.size(); ++i)
+        if (s.kind[i] != Kind::wall && s.x[i][1] < dx) {
+          id.push_back(s.id[i]);
+          lateral.push_back(std::abs(s.x[i][0]) / (s.obs.spreading * R));
+          frozen_at.push_back(std::numeric_limits<double>::infinity());
+        }
+    std::vector<std::uint8_t> ice(s.x.size(), 0);
+    for (std::size_t i = 0; i < s.x.size(); ++i) ice[s.id[i]] = s.kind[i] == Kind::ice;
+    for (std::size_t k = 0; k < id.size(); ++k)
+      if (ice[id[k]] && std::isinf(frozen_at[k])) frozen_at[k] = s.t;
+  }
+  double median_freezing(bool outer) const {
+    std::vector<double> t;
+    for (std::size_t k = 0; k < id.size(); ++k)
+      if ((lateral[k] >= 0.5) == outer) t.push_back(frozen_at[k]);
+    if (t.empty()) return std::numeric_limits<double>::quiet_NaN();
+    std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
+    return t[t.size() / 2];
+  }
 };
 
 // Liquid pairs closer than half the initial spacing (a lattice at rest has none).
@@ -31,6 +63,7 @@ Outcome run(const DropletImpact& d) {
   const RunOptions o = impact_run(d);  // the heat stage starts at maximum spreading
   Outcome r;
   double last_frozen = 0.0, droplet_mass = -1.0;
+  ContactLayer contact;
   for (const auto& s : simulate(c, o)) {
     double mass = 0.0;  // liquid and ice: particles never change their mass, so this is exact
     for (std::size_t i = 0; i < s.x.size(); ++i)
@@ -45,15 +78,14 @@ Outcome run(const DropletImpact& d) {
       r.liquid_at_heat_start = static_cast<long>(std::count(s.kind.begin(), s.kind.end(), Kind::fluid));
       r.close_pairs_at_heat_start = close_liquid_pairs(s, c.dx);
     }
+    if (s.stage == Stage::heat) contact.track(s, c.dx, d.radius);
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (s.kind[i] == Kind::fluid && s.x[i][1] < -0.5 * c.dx) r.wall_crossed = true;
-      if (r.first_frozen_height < 0.0 && s.kind[i] == Kind::ice) {
-        r.first_frozen_height = s.x[i][1];
-        r.first_frozen_lateral = std::abs(s.x[i][0]);
-        r.bottom_layer_width = s.obs.spreading * d.radius;
-      }
+      if (r.first_frozen_height < 0.0 && s.kind[i] == Kind::ice) r.first_frozen_height = s.x[i][1];
     }
   }
+  r.bottom_inner_median = contact.median_freezing(false);
+  r.bottom_outer_median = contact.median_freezing(true);
   return r;
 }
 }  // namespace
@@ -165,16 +197,17 @@ TEST_CASE("copper wall: icing time falls as the wall gets colder", "[acceptance]
 }
 
 namespace {
-Outcome chen() {
+Outcome chen_at(int cells) {
   DropletImpact d = chen_case();
-  d.cells = 8;
-  d.wall_layers = 0;
+  d.cells = cells;
+  if (cells != 16) d.wall_layers = 0;  // the paper's 5 layers are its particle size's
   return run(d);
 }
+const Outcome& chen() { static const Outcome r = chen_at(8); return r; }
 }  // namespace
 
 TEST_CASE("Chen et al.: freezing starts in the bottom layer", "[acceptance][paper]") {
-  const Outcome r = chen();
+  const Outcome& r = chen();
   INFO("first ice at height " << r.first_frozen_height << " m");
   CHECK_FALSE(r.wall_crossed);
   CHECK(r.mass_conserved);
@@ -182,13 +215,32 @@ TEST_CASE("Chen et al.: freezing starts in the bottom layer", "[acceptance][pape
   CHECK(r.first_frozen_height < 1e-3 / 8);  // in the contact layer (its centre sits at dx/2)
 }
 
-// Known to fail: the first ice formed at about 40 % of the contact half-width at R/dx = 8. With the blended
-// contact-angle turn it passes there (3.37 mm from the axis, the wetted half-width 2.30 mm: a particle
-// beyond the contact line), but a probe at R/dx = 16 puts it at 0.13 of the half-width.
-TEST_CASE("Chen et al.: in the bottom layer freezing starts at the edge", "[acceptance][paper][!mayfail]") {
-  const Outcome r = chen();
-  INFO("first ice at lateral " << r.first_frozen_lateral << " m of a contact half-width " << r.bottom_layer_width << " m");
-  CHECK(r.first_frozen_lateral > 0.5 * r.bottom_layer_width);
+// The front's direction, not the first particle (which at R/dx = 8 froze beyond the contact line).
+// Known to fail at finer resolution (the next test): a contact-layer particle freezes in a time that goes
+// with its own height above the wall, which the impact leaves between 0.5 and 1 spacing (correlation
+// 0.85-0.90 at R/dx = 8-20), and about as dx^2, long before the liquid above it is felt (h^2 / alpha of
+// water: 0.25 s for the 3 spacings at the edge, R/dx = 16). At equal height (a fit of log t on log z and
+// x) log t changes by -0.19 / -0.02 / +0.03 / +0.20 from the axis to the contact line at R/dx = 8 / 12 /
+// 16 / 20: only the coarsest lattice, whose bottom layer takes as long to freeze as heat takes to cross
+// the edge, freezes from the edge.
+TEST_CASE("Chen et al.: in the bottom layer freezing runs from the edge to the middle", "[acceptance][paper][!mayfail]") {
+  const Outcome& r = chen();
+  INFO("median freezing time of the contact layer's inner half " << r.bottom_inner_median << " s, of its outer half "
+                                                                 << r.bottom_outer_median << " s");
+  REQUIRE(std::isfinite(r.bottom_inner_median));
+  CHECK(r.bottom_outer_median < r.bottom_inner_median);
+}
+
+// The same at finer resolution, hidden (30 s): measured inner / outer medians 0.082 / 0.073 s at
+// R/dx = 12, 0.043 / 0.044 s at 16 (the paper's particle size), 0.032 / 0.042 s at 20.
+TEST_CASE("Chen et al.: freezing from the edge at the paper's resolution", "[.][acceptance][paper][resolution][!mayfail]") {
+  for (int cells : {12, 16, 20}) {
+    const Outcome r = chen_at(cells);
+    INFO("R/dx = " << cells << ": median freezing time of the inner half " << r.bottom_inner_median
+                   << " s, of the outer half " << r.bottom_outer_median << " s");
+    REQUIRE(std::isfinite(r.bottom_inner_median));
+    CHECK(r.bottom_outer_median < r.bottom_inner_median);
+  }
 }
 
 TEST_CASE("Weber sweep: icing time rises with We", "[acceptance][paper]") {
