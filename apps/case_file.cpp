@@ -154,7 +154,8 @@ void apply_case_text(std::string_view content, const std::string& path, DropletI
     if (t->contains("influence")) d.ice.X = number(path, *t, "ice", "influence", 0.0, 1.0);
   }
   if (auto* t = root["numerics"].as_table()) {
-    known_keys(path, *t, "numerics", {"resolution", "sound_speed", "gap", "artificial_stress", "particle_shifting", "surface_force"});
+    known_keys(path, *t, "numerics",
+               {"resolution", "sound_speed", "gap", "artificial_stress", "particle_shifting", "surface_force", "density_diffusion"});
     if (t->contains("resolution")) d.cells = whole(path, *t, "numerics", "resolution", 4.0, 400.0);
     if (t->contains("sound_speed")) d.sound_speed = number(path, *t, "numerics", "sound_speed", 0.0, 1e4);
     if (t->contains("gap")) d.gap = number(path, *t, "numerics", "gap", 0.0, 100.0);
@@ -165,6 +166,9 @@ void apply_case_text(std::string_view content, const std::string& path, DropletI
       d.surface_force = form == "consistent" ? SurfaceForce::consistent
                       : form == "consistent_normal" ? SurfaceForce::consistent_normal : SurfaceForce::shepard;
     }
+    if (t->contains("density_diffusion"))
+      d.density_diffusion = text(path, *t, "numerics", "density_diffusion", {"molteni_colagrossi", "antuono"}) == "antuono"
+                                ? DensityDiffusionForm::antuono : DensityDiffusionForm::molteni_colagrossi;
   }
 }
 

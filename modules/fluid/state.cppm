@@ -35,6 +35,10 @@ template <int D> struct AuxFields {
   std::vector<double> lambda;   // thermal conductivity, W/(m K)
   std::vector<Vec<D>> wall_normal;  // unit normal of a nearby wall (pointing out of it), zero far from walls
   std::vector<Vec<D>> surface;  // surface-tension acceleration (eq. 23), m/s^2; zero off the surface band
+  // Antuono's delta-SPH only (empty otherwise), recomputed by each evaluation, so neither resized nor
+  // permuted with the rest: L_i sum_j V_j (rho_j - rho_i) grad_i W_ij, and the diffusion D_i it gives
+  std::vector<Vec<D>> grad_rho;
+  std::vector<double> density_diffusion;
   void resize(std::size_t N) {
     L.resize(N, Mat<D>::Identity()); c.resize(N, 1.0); cbar.resize(N, 0.0); wall_normal.resize(N, Vec<D>::Zero());
     surface.resize(N, Vec<D>::Zero());

@@ -54,6 +54,21 @@ template <int D> struct DensityDiffusion {
   }
 };
 
+// Antuono et al. (2010), an option in place of eq. 17: psi_ij = 2 (rho_i - rho_j) x_ij / |x_ij|^2 -
+// (<grad rho>_i + <grad rho>_j), the renormalised gradients of aux.grad_rho, against the plain grad_i W_ij
+// as published. For a linear density field the two parts cancel pair by pair, so neither a hydrostatic
+// column nor a drop's pressure rise across its surface band is diffused by a support that the surface
+// cuts (unit test). Liquid pairs, like eq. 17.
+template <int D> struct RenormalisedDensityDiffusion {
+  double delta = 0.1;
+  void operator()(const Context<D>& c, const Pair<D>& q, double& D_i) const {
+    const double r2 = q.xij.squaredNorm();
+    if (c.P.kind[q.j] != Kind::fluid || r2 == 0.0) return;
+    const Vec<D> psi = q.xij * (2.0 * (c.P.rho[q.i] - c.P.rho[q.j]) / r2) - (c.aux.grad_rho[q.i] + c.aux.grad_rho[q.j]);
+    D_i += delta * c.k.h * c.k.c0 * c.V(q.j) * psi.dot(q.gradW);
+  }
+};
+
 // eq. 13, pressure: -sum_j m_j (p_i + p_j)/(rho_i rho_j) grad_i W_ij. The plain (antisymmetric)
 // gradient is used so linear momentum is conserved exactly (see the closed-box test).
 template <int D> struct PressureGradient {

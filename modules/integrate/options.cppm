@@ -20,6 +20,10 @@ enum class WettingModel { paper, contact_angle_normal };
 // force along the pressure term's own free-surface gradient with a first-moment corrected curvature;
 // consistent_normal, that curvature and weight along the colour normal (session 18).
 enum class SurfaceForce { shepard, consistent, consistent_normal };
+// delta-SPH's form (rime.fluid DensityDiffusion): the paper's eq. 17 (Molteni & Colagrossi, with
+// Fourtakas et al.'s hydrostatic part taken out), or Antuono et al.'s (2010) with the renormalised
+// density gradients subtracted, which vanishes for a linear density field whatever the support.
+enum class DensityDiffusionForm { molteni_colagrossi, antuono };
 // predictor_corrector: the paper's eq. 35-36, two force evaluations a step. verlet: Monaghan's (1989)
 // leapfrog as DualSPHysics steps it, one evaluation a step, q^{n+1} = q^{n-1} + 2 dt rate^n with a
 // first-order step q^{n+1} = q^n + dt rate^n every verlet_euler_every steps to keep the two chains
@@ -43,6 +47,7 @@ struct ModelOptions {
   bool kernel_correction = true;
   double alpha_pi = 0.1;             // artificial viscosity, eq. 9 (paper: 0 < alpha < 1)
   double delta = 0.1;                // delta-SPH, eq. 16
+  DensityDiffusionForm density_diffusion = DensityDiffusionForm::molteni_colagrossi;
   double beta_xsph = 0.05;           // velocity correction, eq. 34
   double artificial_stress = 0.0;    // epsilon of Monaghan's artificial stress (0: off, the paper's model)
   double particle_shifting = 0.0;    // A of ParticleShifting (0: off, the paper's model; Skillen et al.: 1-6)

@@ -95,6 +95,7 @@ private:
   template <class Pairs> void sweeps(const Pairs& pairs, bool flow);
   template <class Pairs> void solid_sweep(const Pairs& pairs);
   template <class Pairs> void colour_sweep(const Pairs& pairs);
+  template <class Pairs> void renormalised_diffusion_sweeps(const Pairs& pairs);
   template <class Pairs> void normal_sweep(const Pairs& pairs);
   template <class Curvature, class Pairs> void curvature_sweep(const Pairs& pairs);
   template <class Interface, bool surface, bool viscous, AntiClustering anti, bool xsph, class Pairs> void rates_sweep(const Pairs& pairs, bool flow);
@@ -224,7 +225,11 @@ template <int D> template <class Pairs> void Solver<D>::sweeps(const Pairs& pair
     // the correction matrices, smoothed colour and normals serve kernel correction and surface tension
     // only, and particle shifting, which keeps to the free surface where the normals say it is near
     const bool normals = k.sigma > 0.0 || S_.options.particle_shifting > 0.0;
-    if (S_.options.kernel_correction || normals) { const Stopwatch watch(times_.colour_sweep); colour_sweep(pairs); }
+    if (S_.options.kernel_correction || normals || S_.options.density_diffusion == DensityDiffusionForm::antuono) { const Stopwatch watch(times_.colour_sweep); colour_sweep(pairs); }
+    if (S_.options.density_diffusion == DensityDiffusionForm::antuono) {
+      const Stopwatch watch(times_.colour_sweep);
+      renormalised_diffusion_sweeps(pairs);
+    }
     if (normals) {
       const Stopwatch watch(times_.normal_sweep);  // normals and, with surface tension, the curvature
       normal_sweep(pairs);

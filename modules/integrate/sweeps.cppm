@@ -73,6 +73,27 @@ template <int D> template <class Pairs> void Solver<D>::colour_sweep(const Pairs
   });
 }
 
+// Sweeps 2b and 2c, with Antuono's delta-SPH only: the renormalised density gradient of liquid particles,
+// then the diffusion D_i (RenormalisedDensityDiffusion), which the rates sweep adds to d rho_i/dt.
+template <int D> template <class Pairs> void Solver<D>::renormalised_diffusion_sweeps(const Pairs& pairs) {
+  const auto c = context();
+  aux_.grad_rho.assign(P_.size(), Vec<D>::Zero());
+  aux_.density_diffusion.assign(P_.size(), 0.0);
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    if (P_.kind[i] != Kind::fluid) return;
+    Vec<D> g = Vec<D>::Zero();
+    for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { g += q.gradW * (c.V(q.j) * (P_.rho[q.j] - P_.rho[i])); });
+    aux_.grad_rho[i] = aux_.L[i] * g;
+  });
+  const RenormalisedDensityDiffusion<D> diffusion{S_.options.delta};
+  for_each_particle(P_.size(), [&](std::size_t i) {
+    if (P_.kind[i] != Kind::fluid) return;
+    double D_i = 0.0;
+    for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { diffusion(c, q, D_i); });
+    aux_.density_diffusion[i] = D_i;
+  });
+}
+
 // Sweep 3, liquid particles: colour gradient and unit normal (eq. 20-21).
 template <int D> template <class Pairs> void Solver<D>::normal_sweep(const Pairs& pairs) {
   const auto c = context();
@@ -110,6 +131,7 @@ template <int D> template <class Curvature, class Pairs> void Solver<D>::curvatu
 template <int D> template <class Interface, bool surface, bool viscous, AntiClustering anti, bool xsph, class Pairs> void Solver<D>::rates_sweep(const Pairs& pairs, bool flow) {
   const auto c = context();
   const auto& o = S_.options;
+  const bool renormalised = o.density_diffusion == DensityDiffusionForm::antuono;  // its D_i is in aux
   const auto optional = [](auto on, auto term) {
     if constexpr (decltype(on)::value) return std::make_tuple(term);
     else return std::tuple<>{};
@@ -117,7 +139,8 @@ template <int D> template <class Interface, bool surface, bool viscous, AntiClus
   const double inverse_W_dx = 1.0 / std::visit([&](const auto& k) { return k.W(S_.constants.dx); }, kernel_);
   const ParticleShifting<D> shifting{o.particle_shifting, inverse_W_dx};  // a pair term, and a velocity once summed
   const auto flow_terms = std::tuple_cat(
-      std::make_tuple(Continuity<D>{}, DensityDiffusion<D>{o.delta, S_.constants}, PressureGradient<D>{}, ArtificialViscosity<D>{o.alpha_pi}),
+      std::make_tuple(Continuity<D>{}, DensityDiffusion<D>{renormalised ? 0.0 : o.delta, S_.constants}, PressureGradient<D>{},
+                      ArtificialViscosity<D>{o.alpha_pi}),
       optional(std::bool_constant<viscous>{}, LaminarViscosity<D>{}),
       optional(std::bool_constant<anti == AntiClustering::artificial_stress>{}, ArtificialStress<D>{o.artificial_stress, inverse_W_dx}),
       optional(std::bool_constant<anti == AntiClustering::shifting>{}, shifting),
@@ -138,6 +161,7 @@ template <int D> template <class Interface, bool surface, bool viscous, AntiClus
         if (conducts) conduction(c, q, s);
         if (work_on) work(c, q, s);
       });
+      if (renormalised) s.drho += aux_.density_diffusion[i];
       s.dv += S_.constants.g;
       if constexpr (surface) s.dv += aux_.surface[i];
       if constexpr (anti == AntiClustering::shifting) s.dx += shifting.velocity(c, i, s);

@@ -53,6 +53,7 @@ std::vector<Verification> verify_hydrostatic(const HydrostaticParams& p) {
   const double H = p.height, dx = H / p.cells;
   Case<2> c = quiet_case("hydrostatic", dx);
   c.sigma = 0.0;
+  c.model.density_diffusion = p.density_diffusion;
   c.bodies.push_back({Box<2>{Vec<2>(0.0, 0.0), Vec<2>(H, H)}, Kind::fluid});
   c.bodies.back().hydrostatic = true;
   add_tank(c, H, 1.25 * H);
@@ -77,9 +78,10 @@ std::vector<Verification> verify_hydrostatic(const HydrostaticParams& p) {
   const double expected_p = rho * g * (H - 0.5 * dx);  // the bottom layer sits dx/2 above the floor
   const std::string note = "H = " + std::to_string(H) + " m, H/dx = " + std::to_string(p.cells) + ", " +
                            std::to_string(p.crossings) + " acoustic crossings, c = " + std::to_string(c0) + " m/s";
-  Verification still{"hydrostatic-rest", "max |v| / sqrt(g H) over the second half", vmax_late / std::sqrt(g * H), 0.0,
+  const std::string form = p.density_diffusion == DensityDiffusionForm::antuono ? "-antuono" : "";
+  Verification still{"hydrostatic-rest" + form, "max |v| / sqrt(g H) over the second half", vmax_late / std::sqrt(g * H), 0.0,
                      vmax_late / std::sqrt(g * H), 0.01, note};
-  Verification bottom{"hydrostatic-pressure", "bottom-layer pressure, Pa", p_bottom, expected_p,
+  Verification bottom{"hydrostatic-pressure" + form, "bottom-layer pressure, Pa", p_bottom, expected_p,
                       std::abs(p_bottom - expected_p) / expected_p, 0.02, note};
   return {still, bottom};
 }
@@ -87,6 +89,7 @@ std::vector<Verification> verify_hydrostatic(const HydrostaticParams& p) {
 Verification verify_laplace(const LaplaceParams& p) {
   Case<2> c = free_drop("laplace", p.radius, p.cells);
   c.model.surface_force = p.surface_force;
+  c.model.density_diffusion = p.density_diffusion;
   // The drop starts at zero pressure and rings: at R/dx = 40 about one period a capillary time, still
   // +-0.5 sigma/R after four. A plain mean over the last two thirds covers under three periods and
   // moved by several % with the sampling, so the level is fitted with its damped ringing (settled_level).
@@ -101,7 +104,8 @@ Verification verify_laplace(const LaplaceParams& p) {
   for (double v : inner) plain += v;
   plain /= static_cast<double>(std::max<std::size_t>(inner.size(), 1));
   const double measured = settled_level(t, inner), expected = c.sigma / p.radius;
-  return {"laplace-R" + std::to_string(p.radius * 1e3).substr(0, 3) + "mm" + form_suffix(p.surface_force), "inside pressure - outside, Pa", measured, expected,
+  return {"laplace-R" + std::to_string(p.radius * 1e3).substr(0, 3) + "mm" + form_suffix(p.surface_force) +
+              (p.density_diffusion == DensityDiffusionForm::antuono ? "-antuono" : ""), "inside pressure - outside, Pa", measured, expected,
           std::abs(measured - expected) / expected, 0.05,
           "R/dx = " + std::to_string(p.cells) + ", " + fmt_num(p.capillary_times) +
               " capillary times sqrt(rho R^3/sigma), level of the damped ringing over the last two thirds (plain mean " + fmt_num(plain) + " Pa)"};

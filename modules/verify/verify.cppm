@@ -40,11 +40,17 @@ struct Verification {
 double settled_level(const std::vector<double>& t, const std::vector<double>& y);
 
 // 1. A water column at rest stays at rest; its bottom pressure is rho g H.
-struct HydrostaticParams { double height = 0.02; int cells = 20; double crossings = 20.0; };
+struct HydrostaticParams {
+  double height = 0.02; int cells = 20; double crossings = 20.0;
+  DensityDiffusionForm density_diffusion = DensityDiffusionForm::molteni_colagrossi;
+};
 std::vector<Verification> verify_hydrostatic(const HydrostaticParams& = {});
 
 // 2. 2-D Laplace law: a circular drop settles to an inside pressure sigma / R.
-struct LaplaceParams { double radius = 1e-3; int cells = 20; double capillary_times = 4.0; SurfaceForce surface_force = SurfaceForce::shepard; };
+struct LaplaceParams {
+  double radius = 1e-3; int cells = 20; double capillary_times = 4.0; SurfaceForce surface_force = SurfaceForce::shepard;
+  DensityDiffusionForm density_diffusion = DensityDiffusionForm::molteni_colagrossi;
+};
 Verification verify_laplace(const LaplaceParams& = {});
 
 // 2b. What the default surface force's Laplace agreement cancels (reported, not judged): the band's

@@ -81,6 +81,8 @@ TEST_CASE("particle shifting is read from [numerics]", "[case-file]") {
   CHECK(parse("[numerics]\nsurface_force = \"consistent\"\n").surface_force == SurfaceForce::consistent);
   CHECK(parse("[numerics]\nsurface_force = \"consistent_normal\"\n").surface_force == SurfaceForce::consistent_normal);
   CHECK(parse("").surface_force == SurfaceForce::shepard);
+  CHECK(parse("[numerics]\ndensity_diffusion = \"antuono\"\n").density_diffusion == DensityDiffusionForm::antuono);
+  CHECK(parse("").density_diffusion == DensityDiffusionForm::molteni_colagrossi);
 }
 
 TEST_CASE("the dimensionless alternatives set sigma and mu", "[case-file]") {

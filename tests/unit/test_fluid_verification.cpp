@@ -53,6 +53,15 @@ TEST_CASE("the Laplace pressure of the surface force along the colour normal hol
   for (const auto& v : run_verification("laplace-consistent-normal", 2.0)) check(v);
 }
 
+// With Antuono's delta-SPH (an option) in place of eq. 17 (R = 1 mm; probe): +4.3 / -1.4 % at R/dx = 20 / 40
+// along the colour normal; the default closure -6.1 / -13.2 % (with eq. 17 -1.7 / -8.2 %: the paper's
+// form carries the default's CI pass). Hidden, 4 min.
+TEST_CASE("with Antuono's delta-SPH the surface force along the colour normal holds the Laplace law at R/dx = 40",
+          "[.][fluid][convergence]") {
+  check(verify_laplace({.radius = 1e-3, .cells = 40, .surface_force = SurfaceForce::consistent_normal,
+                        .density_diffusion = DensityDiffusionForm::antuono}));
+}
+
 // The diagnosis behind the default closure's drifting Laplace pressure (README): on the drop at rest the
 // consistent curvature converges to 1/R (R/dx = 10 / 20: 1.132 / 1.037) and sum V |s| to 1/2 (0.480 /
 // 0.489), while the default curvature stays far above (1.565 / 1.390) and sum V |n| near 1/3.
