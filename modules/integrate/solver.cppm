@@ -223,12 +223,14 @@ template <int D> template <class Pairs> void Solver<D>::sweeps(const Pairs& pair
   if (flow) {
     { const Stopwatch watch(times_.wall_sweep); solid_sweep(pairs); }
     // the correction matrices, smoothed colour and normals serve kernel correction and surface tension
-    // only, and particle shifting, which keeps to the free surface where the normals say it is near
+    // only, and particle shifting, which keeps to the free surface where the normals say it is near;
+    // Antuono's delta-SPH takes L_i for its gradients (its two sweeps are timed with the colour sweep)
     const bool normals = k.sigma > 0.0 || S_.options.particle_shifting > 0.0;
-    if (S_.options.kernel_correction || normals || S_.options.density_diffusion == DensityDiffusionForm::antuono) { const Stopwatch watch(times_.colour_sweep); colour_sweep(pairs); }
-    if (S_.options.density_diffusion == DensityDiffusionForm::antuono) {
+    const bool renormalised = S_.options.density_diffusion == DensityDiffusionForm::antuono;
+    if (S_.options.kernel_correction || normals || renormalised) {
       const Stopwatch watch(times_.colour_sweep);
-      renormalised_diffusion_sweeps(pairs);
+      colour_sweep(pairs);
+      if (renormalised) renormalised_diffusion_sweeps(pairs);
     }
     if (normals) {
       const Stopwatch watch(times_.normal_sweep);  // normals and, with surface tension, the curvature

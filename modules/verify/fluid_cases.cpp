@@ -78,7 +78,7 @@ std::vector<Verification> verify_hydrostatic(const HydrostaticParams& p) {
   const double expected_p = rho * g * (H - 0.5 * dx);  // the bottom layer sits dx/2 above the floor
   const std::string note = "H = " + std::to_string(H) + " m, H/dx = " + std::to_string(p.cells) + ", " +
                            std::to_string(p.crossings) + " acoustic crossings, c = " + std::to_string(c0) + " m/s";
-  const std::string form = p.density_diffusion == DensityDiffusionForm::antuono ? "-antuono" : "";
+  const std::string form = form_suffix(p.density_diffusion);
   Verification still{"hydrostatic-rest" + form, "max |v| / sqrt(g H) over the second half", vmax_late / std::sqrt(g * H), 0.0,
                      vmax_late / std::sqrt(g * H), 0.01, note};
   Verification bottom{"hydrostatic-pressure" + form, "bottom-layer pressure, Pa", p_bottom, expected_p,
@@ -105,7 +105,7 @@ Verification verify_laplace(const LaplaceParams& p) {
   plain /= static_cast<double>(std::max<std::size_t>(inner.size(), 1));
   const double measured = settled_level(t, inner), expected = c.sigma / p.radius;
   return {"laplace-R" + std::to_string(p.radius * 1e3).substr(0, 3) + "mm" + form_suffix(p.surface_force) +
-              (p.density_diffusion == DensityDiffusionForm::antuono ? "-antuono" : ""), "inside pressure - outside, Pa", measured, expected,
+              form_suffix(p.density_diffusion), "inside pressure - outside, Pa", measured, expected,
           std::abs(measured - expected) / expected, 0.05,
           "R/dx = " + std::to_string(p.cells) + ", " + fmt_num(p.capillary_times) +
               " capillary times sqrt(rho R^3/sigma), level of the damped ringing over the last two thirds (plain mean " + fmt_num(plain) + " Pa)"};

@@ -161,4 +161,6 @@ inline std::string fmt_num(double v) {
 inline std::string form_suffix(SurfaceForce f) {
   return f == SurfaceForce::consistent ? "-consistent" : f == SurfaceForce::consistent_normal ? "-consistent-normal" : "";
 }
+// ... and this for Antuono's delta-SPH.
+inline std::string form_suffix(DensityDiffusionForm f) { return f == DensityDiffusionForm::antuono ? "-antuono" : ""; }
 }  // namespace rime
