@@ -55,7 +55,7 @@ TEST_CASE("the Laplace pressure of the surface force along the colour normal hol
 
 // With Antuono's delta-SPH (an option) in place of eq. 17 (R = 1 mm; probe): +4.3 / -1.4 % at R/dx = 20 / 40
 // along the colour normal; the default closure -6.1 / -13.2 % (with eq. 17 -1.7 / -8.2 %: the paper's
-// form carries the default's CI pass). Hidden, 4 min.
+// form carries the default's CI pass). Hidden, 72 s on 2 threads: -1.40 %.
 TEST_CASE("with Antuono's delta-SPH the surface force along the colour normal holds the Laplace law at R/dx = 40",
           "[.][fluid][convergence]") {
   check(verify_laplace({.radius = 1e-3, .cells = 40, .surface_force = SurfaceForce::consistent_normal,
