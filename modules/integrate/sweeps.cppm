@@ -65,7 +65,8 @@ template <int D> template <class Pairs> void Solver<D>::colour_sweep(const Pairs
       if (colour) cbar += SmoothedColour<D>{}(c, q);
       if (P_.kind[q.j] == Kind::wall) { wall_cover += c.V(q.j) * q.W; wall_grad -= q.gradW * c.V(q.j); }
     });
-    // within about 2h of a wall: its outward normal, from the gradient of the wall's Shepard sum
+    // next to a wall, its outward normal from the gradient of the wall's Shepard sum; the sum passes 0.05
+    // in the bottom liquid row only (on a flat lattice 0.28, 0.043, 0.002 at 0.5, 1.5, 2.5 spacings up)
     aux_.wall_normal[i] = wall_cover > 0.05 && wall_grad.norm() > 0.0 ? Vec<D>(wall_grad / wall_grad.norm()) : Vec<D>::Zero();
     bool fell_back = true;
     aux_.L[i] = correct && P_.kind[i] == Kind::fluid ? correction.inverse(B, fell_back) : Mat<D>::Identity();
