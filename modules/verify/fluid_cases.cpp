@@ -111,16 +111,34 @@ Verification verify_laplace(const LaplaceParams& p) {
               " capillary times sqrt(rho R^3/sigma), level of the damped ringing over the last two thirds (plain mean " + fmt_num(plain) + " Pa)"};
 }
 
+double surface_roughness(const std::vector<Vec<2>>& x, const Vec<2>& centre, double dx) {
+  double outline = 0.0;
+  for (const auto& xi : x) outline = std::max(outline, (xi - centre).norm());
+  const int bins = std::max(1, static_cast<int>(2.0 * pi * outline / (2.0 * dx)));
+  std::vector<double> outer(bins, 0.0);
+  for (const auto& xi : x) {
+    const Vec<2> d = xi - centre;
+    const int b = std::min(bins - 1, static_cast<int>((std::atan2(d[1], d[0]) + pi) / (2.0 * pi) * bins));
+    outer[b] = std::max(outer[b], d.norm());
+  }
+  double m = 0.0, m2 = 0.0;
+  for (double r : outer) { m += r; m2 += r * r; }
+  m /= bins;
+  m2 /= bins;
+  return std::sqrt(std::max(0.0, m2 - m * m)) / dx;
+}
+
 // What the default closure's Laplace agreement cancels (reported, not judged): on the drop at rest, over
 // the band of particles with a valid normal, the curvature of both closures (weighted by V |n|) against
-// 1/R, and sum V |n| (the colour's jump the doubled force assumes) and sum V |s| per unit length against 1/2.
+// 1/R, sum V |n| (the colour's jump the doubled force assumes) and sum V |s| per unit length against 1/2,
+// and the outline's roughness in spacings.
 std::vector<Verification> verify_surface_band(const SurfaceBandParams& p) {
   Case<2> c = free_drop("surface-band", p.radius, p.cells);
   const double R = p.radius, t_cap = std::sqrt(c.materials[0].rho * R * R * R / c.sigma);
   RunOptions o;
   o.t_end = p.capillary_times * t_cap;
   o.every = o.t_end;
-  double shepard = 0.0, consistent = 0.0, n_sum = 0.0, s_sum = 0.0;
+  double shepard = 0.0, consistent = 0.0, n_sum = 0.0, s_sum = 0.0, roughness = 0.0;
   for (const auto& s : simulate(c, o)) {
     if (s.t < 0.999 * o.t_end) continue;
     const auto& solver = *s.solver;
@@ -129,6 +147,9 @@ std::vector<Verification> verify_surface_band(const SurfaceBandParams& p) {
     std::vector<double> inv_rho(P.size());
     for (std::size_t i = 0; i < P.size(); ++i) inv_rho[i] = 1.0 / P.rho[i];
     const Context<2> ctx{P, aux, solver.setup().constants, Gaussian<2>{solver.setup().constants.h}.W(0.0), inv_rho};
+    Vec<2> centre = Vec<2>::Zero();
+    for (const auto& xi : P.x) centre += xi;
+    roughness = surface_roughness(P.x, centre / static_cast<double>(P.size()), c.dx);
     for (std::size_t i = 0; i < P.size(); ++i) {
       if (P.kind[i] != Kind::fluid || aux.nhat[i].isZero()) continue;
       ShepardCurvature<2>::Sum a;
@@ -144,13 +165,15 @@ std::vector<Verification> verify_surface_band(const SurfaceBandParams& p) {
   const std::string note = "drop at rest, R = " + fmt_num(R) + " m, R/dx = " + std::to_string(p.cells) + ", after " + fmt_num(p.capillary_times) +
                            " capillary times; over the particles with a valid normal";
   auto row = [&](const std::string& name, const std::string& quantity, double measured, double expected) {
-    return Verification{"surface-band-" + name, quantity, measured, expected, std::abs(measured / expected - 1.0), 0.0, note, false};
+    const double error = expected != 0.0 ? std::abs(measured / expected - 1.0) : measured;
+    return Verification{"surface-band-" + name, quantity, measured, expected, error, 0.0, note, false};
   };
   const double perimeter = 2.0 * pi * R;
   return {row("curvature", "curvature x R, default closure (Shepard-renormalised)", shepard / n_sum * R, 1.0),
           row("curvature-consistent", "curvature x R, consistent closure (first-moment corrected)", consistent / n_sum * R, 1.0),
           row("n", "sum V |n| / (2 pi R), the colour jump the doubled force assumes", n_sum / perimeter, 0.5),
-          row("s", "sum V |s| / (2 pi R), s = sum V grad W", s_sum / perimeter, 0.5)};
+          row("s", "sum V |s| / (2 pi R), s = sum V grad W", s_sum / perimeter, 0.5),
+          row("roughness", "rms scatter of the outline in spacings (surface_roughness)", roughness, 0.0)};
 }
 
 // The mode is started from the circle with its velocity field v = eps omega (x, -y), so that

@@ -43,6 +43,11 @@ std::vector<Verification> run_verification(const std::string& name, double scale
   auto cells = [scale](int n) { return static_cast<int>(std::lround(n * scale)); };
   if (name == "hydrostatic") return verify_hydrostatic({.cells = cells(20)});
   if (name == "surface-band") return verify_surface_band({.cells = cells(20)});
+  if (name == "surface-band-settled") {
+    auto rows = verify_surface_band({.cells = cells(20), .capillary_times = 3.0});
+    for (auto& v : rows) v.name.insert(std::string("surface-band").size(), "-settled");
+    return rows;
+  }
   for (SurfaceForce f : {SurfaceForce::consistent_normal, SurfaceForce::consistent, SurfaceForce::shepard}) {
     const std::string suffix = form_suffix(f);
     if (name.size() < suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;

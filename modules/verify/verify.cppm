@@ -55,8 +55,14 @@ Verification verify_laplace(const LaplaceParams& = {});
 
 // 2b. What the default surface force's Laplace agreement cancels (reported, not judged): the band's
 // curvature under both closures against 1/R and its sum V |n| against 1/2, on the drop at rest.
+// A fifth row gives the surface's roughness (surface_roughness). Registered as "surface-band" (0.25
+// capillary times) and "surface-band-settled" (3).
 struct SurfaceBandParams { double radius = 1e-3; int cells = 20; double capillary_times = 0.25; };
 std::vector<Verification> verify_surface_band(const SurfaceBandParams& = {});
+
+// The roughness of a 2-D drop's outline, in units of dx: the rms scatter of the outermost particle's
+// distance from `centre` over angular bins about two spacings wide along the outline.
+double surface_roughness(const std::vector<Vec<2>>& x, const Vec<2>& centre, double dx);
 
 // 3. Mode-2 oscillation of a 2-D drop, r = R (1 + eps cos 2 theta): period 2 pi / omega, omega^2 = 6 sigma/(rho R^3).
 struct OscillationParams { double radius = 1e-3; int cells = 20; double eps = 0.05; double periods = 1.25; SurfaceForce surface_force = SurfaceForce::shepard; };

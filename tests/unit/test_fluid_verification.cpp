@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <vector>
 import rime;
 
 using namespace rime;
@@ -67,13 +68,29 @@ TEST_CASE("with Antuono's delta-SPH the surface force along the colour normal ho
 // 0.489), while the default curvature stays far above (1.565 / 1.390) and sum V |n| near 1/3.
 TEST_CASE("on a drop at rest the consistent curvature converges to 1/R, the default's does not", "[fluid][verification][surface]") {
   const auto coarse = run_verification("surface-band", 0.5), fine = run_verification("surface-band", 1.0);
-  REQUIRE(coarse.size() == 4);
-  REQUIRE(fine.size() == 4);
+  REQUIRE(coarse.size() == 5);
+  REQUIRE(fine.size() == 5);
   CHECK(fine[1].error < 0.5 * coarse[1].error);
   CHECK(fine[1].error < 0.05);
   CHECK(fine[3].error < coarse[3].error);
   CHECK(fine[0].measured > 1.2);
   CHECK(fine[2].measured < 0.4);
+}
+
+// The outline's roughness measure: zero on a circle, R eps / sqrt(2) on r = R (1 + eps cos 2 theta).
+TEST_CASE("the surface roughness is the rms scatter of a drop's outline", "[fluid][verification][surface]") {
+  const double R = 1e-3, dx = R / 40.0, eps = 0.01;
+  auto outline = [&](double e) {
+    std::vector<Vec<2>> x{Vec<2>::Zero(), Vec<2>(0.3 * R, 0.1 * R)};  // interior points do not count
+    for (int k = 0; k < 20000; ++k) {
+      const double t = 2.0 * pi * k / 20000.0, r = R * (1.0 + e * std::cos(2.0 * t));
+      x.emplace_back(r * std::cos(t), r * std::sin(t));
+    }
+    return x;
+  };
+  CHECK(surface_roughness(outline(0.0), Vec<2>::Zero(), dx) < 1e-9);
+  const double rms = surface_roughness(outline(eps), Vec<2>::Zero(), dx);
+  CHECK(std::abs(rms / (R * eps / std::sqrt(2.0) / dx) - 1.0) < 0.01);
 }
 
 TEST_CASE("a mode-2 drop oscillation has the period 2 pi sqrt(rho R^3 / 6 sigma)", "[fluid][verification]") {
