@@ -122,9 +122,12 @@ double surface_roughness(const std::vector<Vec<2>>& x, const Vec<2>& centre, dou
     outer[b] = std::max(outer[b], d.norm());
   }
   double m = 0.0, m2 = 0.0;
-  for (double r : outer) { m += r; m2 += r * r; }
-  m /= bins;
-  m2 /= bins;
+  int filled = 0;  // bins with no particle (a gap in the outline) do not count
+  for (double r : outer)
+    if (r > 0.0) { m += r; m2 += r * r; ++filled; }
+  if (filled == 0) return 0.0;
+  m /= filled;
+  m2 /= filled;
   return std::sqrt(std::max(0.0, m2 - m * m)) / dx;
 }
 

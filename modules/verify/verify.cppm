@@ -61,7 +61,7 @@ struct SurfaceBandParams { double radius = 1e-3; int cells = 20; double capillar
 std::vector<Verification> verify_surface_band(const SurfaceBandParams& = {});
 
 // The roughness of a 2-D drop's outline, in units of dx: the rms scatter of the outermost particle's
-// distance from `centre` over angular bins about two spacings wide along the outline.
+// distance from `centre` over angular bins about two spacings wide along the outline (empty bins skipped).
 double surface_roughness(const std::vector<Vec<2>>& x, const Vec<2>& centre, double dx);
 
 // 3. Mode-2 oscillation of a 2-D drop, r = R (1 + eps cos 2 theta): period 2 pi / omega, omega^2 = 6 sigma/(rho R^3).

@@ -77,18 +77,19 @@ TEST_CASE("on a drop at rest the consistent curvature converges to 1/R, the defa
   CHECK(fine[2].measured < 0.4);
 }
 
-// The outline's roughness measure: zero on a circle, R eps / sqrt(2) on r = R (1 + eps cos 2 theta).
+// The outline's roughness measure: zero on a circle or half of one, R eps / sqrt(2) on r = R (1 + eps cos 2 theta).
 TEST_CASE("the surface roughness is the rms scatter of a drop's outline", "[fluid][verification][surface]") {
   const double R = 1e-3, dx = R / 40.0, eps = 0.01;
-  auto outline = [&](double e) {
+  auto outline = [&](double e, double arc = 2.0 * pi) {
     std::vector<Vec<2>> x{Vec<2>::Zero(), Vec<2>(0.3 * R, 0.1 * R)};  // interior points do not count
     for (int k = 0; k < 20000; ++k) {
-      const double t = 2.0 * pi * k / 20000.0, r = R * (1.0 + e * std::cos(2.0 * t));
+      const double t = arc * k / 20000.0, r = R * (1.0 + e * std::cos(2.0 * t));
       x.emplace_back(r * std::cos(t), r * std::sin(t));
     }
     return x;
   };
   CHECK(surface_roughness(outline(0.0), Vec<2>::Zero(), dx) < 1e-9);
+  CHECK(surface_roughness(outline(0.0, pi), Vec<2>::Zero(), dx) < 1e-9);  // a half outline: no empty-bin zeros
   const double rms = surface_roughness(outline(eps), Vec<2>::Zero(), dx);
   CHECK(std::abs(rms / (R * eps / std::sqrt(2.0) / dx) - 1.0) < 0.01);
 }
