@@ -35,6 +35,7 @@ struct DropletImpact {
   double particle_shifting = 0.0;   // A of ParticleShifting (ModelOptions), 0: the paper's model
   SurfaceForce surface_force = SurfaceForce::shepard;  // closure of eq. 22-23 (ModelOptions)
   DensityDiffusionForm density_diffusion = DensityDiffusionForm::molteni_colagrossi;  // eq. 17 or Antuono's
+  WallViscosity wall_viscosity = WallViscosity::approaching_only;  // eq. 9 against the wall (ModelOptions)
   bool heat = true;
   // eq. 31-33; the paper's studies turn it on (hu_case): its eq. 33, alpha ~ v^-0.99, is where the
   // paper's icing time gets its fall with impact speed. Off here, so a bare DropletImpact has ice of
@@ -84,6 +85,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   c.model.particle_shifting = d.particle_shifting;
   c.model.surface_force = d.surface_force;
   c.model.density_diffusion = d.density_diffusion;
+  c.model.wall_viscosity = d.wall_viscosity;
   return c;
 }
 

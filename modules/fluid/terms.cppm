@@ -122,15 +122,24 @@ template <int D> struct ParticleShifting {
 
 // eq. 8-9 (Monaghan): Pi_ij = -alpha c_ij phi_ij / rho_ij where v_ij . x_ij < 0,
 // phi_ij = h v_ij . x_ij / (|x_ij|^2 + (0.1 h)^2), c_ij = c0, rho_ij = (rho_i + rho_j)/2; beta_Pi = 0.
+// Against a fixed (wall or ice) particle that switch lifts: a particle sliding along a wall approaches
+// the wall particles ahead of it and recedes from those behind; the first push it back and up along
+// x_ij, the second, switched off, do not pull it down. symmetric_at_walls acts on both at half
+// strength there: no lift, the same friction on a flat wall (test "the artificial viscosity of a wall
+// does not lift a particle sliding along it"), half the damping of a head-on approach.
 template <int D> struct ArtificialViscosity {
   double alpha;
+  bool symmetric_at_walls = false;
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& P = c.P;
-    // min(., 0) instead of a branch: in a moving liquid half the pairs approach, in no order a
-    // predictor can follow; a receding pair adds (-)0, which leaves the sum as it was bit for bit
-    const double vx = std::min((P.v[q.i] - P.v[q.j]).dot(q.xij), 0.0);
+    // min/max instead of a branch: in a moving liquid half the pairs approach, in no order a
+    // predictor can follow; a receding liquid pair adds (-)0, which leaves the sum as it was bit for bit
+    const double vx = (P.v[q.i] - P.v[q.j]).dot(q.xij);
+    const bool symmetric = symmetric_at_walls && is_solid(P.kind[q.j]);
+    const double approach = symmetric ? 0.5 : 1.0, recede = symmetric ? 0.5 : 0.0;
+    const double weighted = approach * std::min(vx, 0.0) + recede * std::max(vx, 0.0);
     const double h = c.k.h;
-    const double phi = h * vx * softened_inverse_r2(q, h);
+    const double phi = h * weighted * softened_inverse_r2(q, h);
     const double Pi = -alpha * c.k.c0 * phi * inverse_mean_density(c, q);
     s.dv -= q.gradW * (P.m[q.j] * Pi);
   }

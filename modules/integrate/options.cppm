@@ -29,6 +29,10 @@ enum class DensityDiffusionForm { molteni_colagrossi, antuono };
 // first-order step q^{n+1} = q^n + dt rate^n every verlet_euler_every steps to keep the two chains
 // together; for matching that peer, not the paper's scheme.
 enum class Integrator { predictor_corrector, verlet };
+// eq. 9 between liquid and fixed particles: approaching_only, the paper's switch as between liquid
+// particles; symmetric, both ways at half strength, which does not lift the liquid sliding on a wall
+// (rime.fluid ArtificialViscosity; README, Model decisions).
+enum class WallViscosity { approaching_only, symmetric };
 
 // The remedy for the impact's particle clusters a rates sweep is compiled with (ModelOptions:
 // artificial_stress > 0 or particle_shifting > 0; at most one).
@@ -46,6 +50,7 @@ struct ModelOptions {
   double h_over_dx = 1.3;
   bool kernel_correction = true;
   double alpha_pi = 0.1;             // artificial viscosity, eq. 9 (paper: 0 < alpha < 1)
+  WallViscosity wall_viscosity = WallViscosity::approaching_only;  // eq. 9 against fixed particles
   double delta = 0.1;                // delta-SPH, eq. 16
   DensityDiffusionForm density_diffusion = DensityDiffusionForm::molteni_colagrossi;
   double beta_xsph = 0.05;           // velocity correction, eq. 34

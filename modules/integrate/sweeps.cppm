@@ -141,7 +141,7 @@ template <int D> template <class Interface, bool surface, bool viscous, AntiClus
   const ParticleShifting<D> shifting{o.particle_shifting, inverse_W_dx};  // a pair term, and a velocity once summed
   const auto flow_terms = std::tuple_cat(
       std::make_tuple(Continuity<D>{}, DensityDiffusion<D>{renormalised ? 0.0 : o.delta, S_.constants}, PressureGradient<D>{},
-                      ArtificialViscosity<D>{o.alpha_pi}),
+                      ArtificialViscosity<D>{o.alpha_pi, o.wall_viscosity == WallViscosity::symmetric}),
       optional(std::bool_constant<viscous>{}, LaminarViscosity<D>{}),
       optional(std::bool_constant<anti == AntiClustering::artificial_stress>{}, ArtificialStress<D>{o.artificial_stress, inverse_W_dx}),
       optional(std::bool_constant<anti == AntiClustering::shifting>{}, shifting),

@@ -240,3 +240,44 @@ TEST_CASE("the colour-normal surface force is the consistent one turned onto the
   CHECK(std::abs(turned.normalized().dot(L.aux.n[0].normalized())) > 1.0 - 1e-12);
   CHECK(std::abs(turned.normalized().dot(consistent.normalized())) < std::cos(0.5 * tilt));
 }
+
+namespace {
+// eq. 9's acceleration on a liquid particle half a spacing above a flat wall lattice (spacing 1e-4 m,
+// columns symmetric about the particle), moving at v.
+Vec<2> wall_viscosity_on(const Vec<2>& v, bool symmetric_at_walls) {
+  Particles<2> P;
+  AuxFields<2> aux;
+  const FluidConstants<2> k{1.3e-4, 1e-4, 20.0, 1000.0, 1e-3, 0.072, Vec<2>(0.0, 0.0)};
+  const Gaussian<2> W{1.3e-4};
+  P.add(Kind::fluid, Vec<2>(0.0, 0.5e-4), v, 1e-5, 1e-5, 1000.0, 0.0, 0, false);
+  for (int a = -5; a <= 5; ++a)
+    for (int b = 0; b < 4; ++b) P.add(Kind::wall, Vec<2>(a * 1e-4, -(b + 0.5) * 1e-4), Vec<2>::Zero(), 1e-5, 1e-5, 1000.0, 0.0, 0, false);
+  aux.resize(P.size());
+  const std::vector<double> inv_rho(P.size(), 1e-3);
+  const Context<2> c{P, aux, k, W.W(0.0), inv_rho};
+  RateSum<2> s;
+  for (std::size_t j = 1; j < P.size(); ++j) {
+    const Vec<2> xij = P.x[0] - P.x[j];
+    if (xij.norm() >= W.support()) continue;
+    const Vec<2> g = W.gradW(xij, xij.norm());
+    ArtificialViscosity<2>{0.1, symmetric_at_walls}(c, Pair<2>{0, j, xij.norm(), W.W(xij.norm()), xij, g, g}, s);
+  }
+  return s.dv;
+}
+}  // namespace
+
+// Why the wall's artificial viscosity has a symmetric option (WallViscosity): with the paper's switch the wall
+// particles ahead push a sliding particle back and up, and nothing pulls it down again.
+TEST_CASE("the artificial viscosity of a wall does not lift a particle sliding along it", "[unit][fluid]") {
+  const Vec<2> slide(1.0, 0.0);
+  const Vec<2> paper = wall_viscosity_on(slide, false);
+  const Vec<2> symmetric = wall_viscosity_on(slide, true);
+  INFO("switched: " << paper[0] << ", " << paper[1] << "; symmetric: " << symmetric[0] << ", " << symmetric[1] << " m/s^2");
+  CHECK(paper[0] < 0.0);
+  CHECK(paper[1] > 0.5 * std::abs(paper[0]));          // the lift, of the order of the friction
+  CHECK_THAT(symmetric[0], WithinRel(paper[0], 1e-12));  // the same friction on a symmetric lattice
+  CHECK(std::abs(symmetric[1]) < 1e-12 * std::abs(symmetric[0]));
+  // a head-on approach is damped at half the switched strength
+  const Vec<2> down(0.0, -1.0);
+  CHECK_THAT(wall_viscosity_on(down, true)[1], WithinRel(0.5 * wall_viscosity_on(down, false)[1], 1e-12));
+}
