@@ -155,7 +155,8 @@ void apply_case_text(std::string_view content, const std::string& path, DropletI
   }
   if (auto* t = root["numerics"].as_table()) {
     known_keys(path, *t, "numerics",
-               {"resolution", "sound_speed", "gap", "artificial_stress", "particle_shifting", "surface_force", "density_diffusion"});
+               {"resolution", "sound_speed", "gap", "artificial_stress", "particle_shifting", "surface_force", "density_diffusion",
+                "wall_viscosity"});
     if (t->contains("resolution")) d.cells = whole(path, *t, "numerics", "resolution", 4.0, 400.0);
     if (t->contains("sound_speed")) d.sound_speed = number(path, *t, "numerics", "sound_speed", 0.0, 1e4);
     if (t->contains("gap")) d.gap = number(path, *t, "numerics", "gap", 0.0, 100.0);
@@ -169,6 +170,9 @@ void apply_case_text(std::string_view content, const std::string& path, DropletI
     if (t->contains("density_diffusion"))
       d.density_diffusion = text(path, *t, "numerics", "density_diffusion", {"molteni_colagrossi", "antuono"}) == "antuono"
                                 ? DensityDiffusionForm::antuono : DensityDiffusionForm::molteni_colagrossi;
+    if (t->contains("wall_viscosity"))
+      d.wall_viscosity = text(path, *t, "numerics", "wall_viscosity", {"approaching_only", "symmetric"}) == "symmetric"
+                             ? WallViscosity::symmetric : WallViscosity::approaching_only;
   }
 }
 

@@ -55,6 +55,7 @@ DropletImpact impact_from(const RunArgs& a) {
   if (a.physical_ice) d.ice.enabled = false;
   if (a.flow_only) d.heat = false;
   if (a.particle_shifting >= 0.0) d.particle_shifting = a.particle_shifting;
+  if (a.symmetric_wall_viscosity) d.wall_viscosity = WallViscosity::symmetric;
   return d;
 }
 
