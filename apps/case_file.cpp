@@ -104,6 +104,11 @@ std::string ascii_outside_comments(std::string_view in, const std::string& path)
 }
 }  // namespace
 
+// A WallViscosity by its case-file name (the caller has checked the name).
+WallViscosity wall_viscosity_named(const std::string& name) {
+  return name == "symmetric" ? WallViscosity::symmetric : WallViscosity::approaching_only;
+}
+
 // Applies the keys of a case file's text to `d`; throws InputError naming the source, key, value and range.
 void apply_case_text(std::string_view content, const std::string& path, DropletImpact& d) {
   toml::table root;
@@ -171,8 +176,7 @@ void apply_case_text(std::string_view content, const std::string& path, DropletI
       d.density_diffusion = text(path, *t, "numerics", "density_diffusion", {"molteni_colagrossi", "antuono"}) == "antuono"
                                 ? DensityDiffusionForm::antuono : DensityDiffusionForm::molteni_colagrossi;
     if (t->contains("wall_viscosity"))
-      d.wall_viscosity = text(path, *t, "numerics", "wall_viscosity", {"approaching_only", "symmetric"}) == "symmetric"
-                             ? WallViscosity::symmetric : WallViscosity::approaching_only;
+      d.wall_viscosity = wall_viscosity_named(text(path, *t, "numerics", "wall_viscosity", {"approaching_only", "symmetric"}));
   }
 }
 

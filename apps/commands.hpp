@@ -31,7 +31,7 @@ struct RunArgs {
   bool quiet = false;
   bool physical_ice = false;        // ice keeps its own conductivity: the paper's eq. 31-33 correction off
   bool flow_only = false;           // no heat transfer or freezing: the run ends at flow_until (a spreading study)
-  bool symmetric_wall_viscosity = false;  // WallViscosity::symmetric (else the case's, the paper's switch for the presets)
+  std::string wall_viscosity;       // non-empty: WallViscosity by name (else the case's, the paper's for the presets)
   double particle_shifting = -1.0;  // >= 0: A of ParticleShifting (else the case's, 0 for the presets)
   long checkpoint_steps = 0;        // > 0: a checkpoint every this many steps
   double checkpoint_seconds = 60.0; // > 0: a checkpoint every this many seconds of wall time

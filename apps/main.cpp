@@ -46,8 +46,9 @@ void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
   c->add_flag("--quiet", r.quiet, "no progress lines");
   c->add_flag("--flow-only", r.flow_only, "no heat transfer or freezing: the run ends at --flow-until / --flow-times (default 4 R/U)");
   c->add_flag("--physical-ice", r.physical_ice, "ice keeps its own conductivity (the paper's eq. 31-33 correction off)");
-  c->add_flag("--symmetric-wall-viscosity", r.symmetric_wall_viscosity,
-              "the artificial viscosity acts on liquid receding from the wall too, at half strength (no lift)");
+  c->add_option("--wall-viscosity", r.wall_viscosity,
+                "eq. 9 against the wall: approaching_only (the paper's) | symmetric (README)")
+      ->check(CLI::IsMember({"approaching_only", "symmetric"}));
   c->add_option("--particle-shifting", r.particle_shifting, "A of Lind's particle shifting (0: off, the paper's model)")->check(CLI::Range(0.0, 6.0));
 }
 

@@ -17,6 +17,7 @@ import rime;
 namespace rime::app {
 
 void apply_case_file(const std::string& path, DropletImpact& d);  // case_file.cpp
+WallViscosity wall_viscosity_named(const std::string& name);       // case_file.cpp
 
 namespace {
 // Frozen particles red, liquid blue (mushy in between by liquid fraction), wall grey: the paper's fig. 3;
@@ -55,7 +56,7 @@ DropletImpact impact_from(const RunArgs& a) {
   if (a.physical_ice) d.ice.enabled = false;
   if (a.flow_only) d.heat = false;
   if (a.particle_shifting >= 0.0) d.particle_shifting = a.particle_shifting;
-  if (a.symmetric_wall_viscosity) d.wall_viscosity = WallViscosity::symmetric;
+  if (!a.wall_viscosity.empty()) d.wall_viscosity = wall_viscosity_named(a.wall_viscosity);
   return d;
 }
 
