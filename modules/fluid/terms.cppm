@@ -132,12 +132,11 @@ template <int D> struct ArtificialViscosity {
   bool symmetric_at_walls = false;
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& P = c.P;
-    // min/max instead of a branch: in a moving liquid half the pairs approach, in no order a
-    // predictor can follow; a receding liquid pair adds (-)0, which leaves the sum as it was bit for bit
+    // min(., 0) instead of a branch: in a moving liquid half the pairs approach, in no order a
+    // predictor can follow; a receding pair adds (-)0, which leaves the sum as it was bit for bit.
+    // symmetric_at_walls is the same for every pair: the kind is read only when it is set
     const double vx = (P.v[q.i] - P.v[q.j]).dot(q.xij);
-    const bool symmetric = symmetric_at_walls && is_solid(P.kind[q.j]);
-    const double approach = symmetric ? 0.5 : 1.0, recede = symmetric ? 0.5 : 0.0;
-    const double weighted = approach * std::min(vx, 0.0) + recede * std::max(vx, 0.0);
+    const double weighted = symmetric_at_walls && is_solid(P.kind[q.j]) ? 0.5 * vx : std::min(vx, 0.0);
     const double h = c.k.h;
     const double phi = h * weighted * softened_inverse_r2(q, h);
     const double Pi = -alpha * c.k.c0 * phi * inverse_mean_density(c, q);
