@@ -41,12 +41,14 @@ struct RunArgs {
   // file, so that a sweep over a file's case varies what it says it varies.
   std::string swept;
   double swept_value = 0.0;
+  double sweep_speed = 0.0;  // a velocity sweep's fastest speed, m/s (DropletImpact::sweep_speed), 0: none
 };
 
 struct RunSummary {
   double beta_max = 0.0, extent_max = 0.0, icing_time = 0.0, final_frozen = 0.0, wall_seconds = 0.0;
   long steps = 0, particles = 0, checkpoints = 0;
   int cells = 0;                    // R_d / dx as run (a case file may set it)
+  double sound_speed = 0.0;         // c of eq. 7 as run, m/s
   int interrupted = 0;              // the signal that stopped the run, 0 if none
   double output_seconds = 0.0;      // writing HDF5, CSV, checkpoints and charts
   double solver_seconds[7] = {};    // StepTimes: neighbours, wall, colour, normal, rates sweeps, update, heat solve

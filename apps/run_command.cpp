@@ -56,6 +56,7 @@ DropletImpact impact_from(const RunArgs& a) {
   if (a.physical_ice) d.ice.enabled = false;
   if (a.flow_only) d.heat = false;
   if (a.particle_shifting >= 0.0) d.particle_shifting = a.particle_shifting;
+  d.sweep_speed = std::max(d.sweep_speed, a.sweep_speed);
   if (!a.wall_viscosity.empty()) d.wall_viscosity = wall_viscosity_named(a.wall_viscosity);
   return d;
 }
@@ -94,6 +95,7 @@ template <int D> RunSummary run_case_in(const RunArgs& a, const DropletImpact& d
     writer = std::make_unique<RunWriter<D>>(a.out, stem, c);
   }
   RunSummary r;
+  r.sound_speed = c.sound_speed;
   r.beta_max = loop.beta_max;
   r.extent_max = loop.extent_max;
   const auto t0 = std::chrono::steady_clock::now();
@@ -227,6 +229,7 @@ int run(const RunArgs& a) {
   fmt::print("  frozen fraction at the end   {:.4f}\n", r.final_frozen);
   fmt::print("  steps                        {}\n", r.steps);
   fmt::print("  particles                    {}\n", r.particles);
+  fmt::print("  sound speed                  {:.4g} m/s\n", r.sound_speed);
   fmt::print("  wall time                    {:.2f} s\n", r.wall_seconds);
   fmt::print("  particle-steps per second    {:.3e}\n", r.wall_seconds > 0 ? r.steps * double(r.particles) / r.wall_seconds : 0.0);
   print_performance(r);

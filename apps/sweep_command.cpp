@@ -86,6 +86,8 @@ int sweep(const SweepArgs& a) {
       else r.weber = v;
       r.swept = name;
       r.swept_value = v;
+      // one sound speed for the whole sweep, so its runs share the artificial viscosity alpha h c / 8
+      if (name == "velocity") r.sweep_speed = *std::max_element(values.begin(), values.end());
       r.out = a.base.out + "/" + fmt::format("{}_{:g}", name, v);
       r.quiet = a.base.quiet || workers > 1;
       r.checkpoint_seconds = 0.0;  // a sweep is rerun, not resumed: each case takes minutes
@@ -112,8 +114,8 @@ int sweep(const SweepArgs& a) {
     if (errors[k].empty() && results[k].cells > 0) cells = results[k].cells;
   std::ofstream csv(table);
   csv << "# rime sweep of case '" << (a.base.case_file.empty() ? a.base.preset : a.base.case_file) << "' over " << name
-      << "; R/dx = " << cells << "; units: velocity m/s, wall_temperature C, weber 1, beta_max 1, icing_time s, wall_seconds s\n"
-      << name << ",beta_max,extent_max,icing_time,final_frozen_fraction,steps,particles,wall_seconds\n";
+      << "; R/dx = " << cells << "; units: velocity m/s, wall_temperature C, weber 1, beta_max 1, icing_time s, wall_seconds s, sound_speed m/s\n"
+      << name << ",beta_max,extent_max,icing_time,final_frozen_fraction,steps,particles,wall_seconds,sound_speed\n";
   const std::string model = a.base.dimensions == 3 ? "rime (3-D)" : "rime (2-D)";
   Series beta{model + (a.base.dimensions == 3 ? ", wetted D/D_0" : ", wetted R/R_d"), {}, {}}, icing{model, {}, {}};
   for (std::size_t k = 0; k < n; ++k) {
@@ -121,7 +123,7 @@ int sweep(const SweepArgs& a) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const bool ok = errors[k].empty();
     csv << values[k] << ',' << (ok ? s.beta_max : nan) << ',' << (ok ? s.extent_max : nan) << ',' << (ok ? s.icing_time : nan) << ','
-        << (ok ? s.final_frozen : nan) << ',' << s.steps << ',' << s.particles << ',' << s.wall_seconds << '\n';
+        << (ok ? s.final_frozen : nan) << ',' << s.steps << ',' << s.particles << ',' << s.wall_seconds << ',' << s.sound_speed << '\n';
     beta.x.push_back(values[k]); beta.y.push_back(ok ? s.beta_max : nan);
     icing.x.push_back(values[k]); icing.y.push_back(ok ? s.icing_time : nan);
   }

@@ -25,6 +25,10 @@ struct DropletImpact {
   double sigma = 0.072;             // N/m
   double viscosity = 1.0e-3;        // mu of the liquid, Pa s
   double sound_speed = 0.0;         // m/s; 0: the default rule (default_sound_speed)
+  // m/s; the fastest impact of the speed sweep this run belongs to (0: none). The sound-speed rule takes
+  // it for `speed` where larger, so every run of a sweep has one c and with it one artificial viscosity,
+  // alpha h c / 8, as every impact of an experiment has water's viscosity (README, Model decisions).
+  double sweep_speed = 0.0;
   int cells = 20;                   // R_d / dx
   // in R_d; 0: default_wall_width(D), 20 in 2-D (its lamellae spread past 6 R_d at 2 m/s), 9 in 3-D
   // (the correlations' largest D_max/D_0 at 2 m/s is 4.05, and a wider slab costs particles as width^2)
@@ -66,6 +70,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   c.model.heat = d.heat;
   require(d.viscosity > 0.0 && d.viscosity <= 10.0, "viscosity", d.viscosity, "(0, 10] Pa s");
   require(d.sound_speed >= 0.0 && d.sound_speed <= 1e4, "sound speed", d.sound_speed, "[0, 1e4] m/s (0: default rule)");
+  require(d.sweep_speed >= 0.0 && d.sweep_speed < 50.0, "sweep speed", d.sweep_speed, "[0, 50) m/s (0: no sweep)");
   c.materials = {water(), d.wall_material};
   c.materials[0].mu = d.viscosity;
   c.sound_speed = d.sound_speed;  // 0: twice the default rule, set below once the bodies are in
@@ -79,7 +84,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   // The contact jet at impact moves at up to 4 U, so the default 10 U would put it at Mach 0.4; 20 U
   // keeps it near 0.2. Measured, 2 m/s: at 10 U liquid particles crossed the wall's top layer at
   // R/dx = 16 and 20 (3 dx deep); at 20 U none at R/dx = 20 and 30.
-  if (d.sound_speed <= 0.0) c.sound_speed = 2.0 * default_sound_speed(c);
+  if (d.sound_speed <= 0.0) c.sound_speed = 2.0 * std::max(default_sound_speed(c), 10.0 * d.sweep_speed);
   c.model.ice = d.ice;
   c.model.artificial_stress = d.artificial_stress;
   c.model.particle_shifting = d.particle_shifting;
@@ -113,6 +118,7 @@ inline RunOptions impact_run(const DropletImpact& d, double t_end = 30.0) {
 inline DropletImpact hu_case(double speed, int cells = 20) {
   DropletImpact d;
   d.radius = 1.3e-3; d.speed = speed; d.cells = cells;
+  d.sweep_speed = 2.0;  // c = 40 m/s at every speed of the study
   d.wall_material = aluminium(); d.wall_temperature = -25.0;
   d.ice.enabled = true;
   return d;

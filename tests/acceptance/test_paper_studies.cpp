@@ -153,18 +153,21 @@ TEST_CASE("Hu et al.: particle shifting keeps the impact's liquid particles apar
   CHECK(shifted * 5 <= paper);
 }
 
-// Known to fail at R/dx = 8 since the impact sound speed is 20 U (4.61 at 1 m/s, 4.55 at 2 m/s; at 10 U it
-// held, 4.41 against 7.12, but liquid crossed the wall at R/dx = 16-20): up to the heat stage at 4 R/U
-// the spreading is still in its inertial, self-similar phase, R(t)/R_d = f(t U / R_d), whatever U.
-// With the blended contact-angle turn it passes, 4.50 against 4.58, by less than the measure's noise.
-TEST_CASE("Hu et al.: spreading rises with impact speed", "[acceptance][paper][!mayfail]") {
+// With a sound speed of 20 U for each run the artificial viscosity alpha h c / 8 grew with U, the
+// impact's Reynolds number U R / (alpha h c / 8) was the same at every speed, and up to 4 R/U the
+// spreading was self-similar, R(t)/R_d = f(t U / R_d): 4.50 at 1 m/s against 4.58 at 2 m/s, less than the
+// measure's noise. With the study's one sound speed (40 m/s, hu_case) that Reynolds number rises with
+// U as the real one does: measured 3.573 against 4.581 (R/dx = 20: 4.043 / 4.527 / 4.962 / 4.891 at
+// 1 / 1.4 / 1.7 / 2 m/s, R/dx = 40: 4.316 / 4.506 / 5.096 / 5.807).
+TEST_CASE("Hu et al.: spreading rises with impact speed", "[acceptance][paper]") {
   const Outcome &slow = hu_slow(), &fast = hu_fast();
   INFO("beta_max " << slow.beta_max << " at 1 m/s, " << fast.beta_max << " at 2 m/s");
   CHECK(fast.beta_max > slow.beta_max);
 }
 
-// The paper's model: its eq. 33 makes the ice conductivity grow as v^0.99, and that is where the paper's
-// trend comes from (R/dx = 20: 1.00 s at 1 m/s against 0.64 s at 2 m/s).
+// The paper's model: its eq. 33 makes the ice conductivity grow as v^0.99, and that is where most of the
+// paper's trend comes from (measured 1.999 s at 1 m/s against 1.179 s at 2 m/s; R/dx = 20: 2.110 against
+// 0.625 s).
 TEST_CASE("Hu et al.: icing time falls with impact speed", "[acceptance][paper]") {
   const Outcome &slow = hu_slow(), &fast = hu_fast();
   INFO("icing time " << slow.icing_time << " s at 1 m/s, " << fast.icing_time << " s at 2 m/s");
@@ -173,10 +176,12 @@ TEST_CASE("Hu et al.: icing time falls with impact speed", "[acceptance][paper]"
   CHECK(fast.icing_time < slow.icing_time);
 }
 
-// Known to fail with ice of its own conductivity (eq. 31-33 off): the shape held at 4 R/U is nearly
-// self-similar in units of R, and the centre column that freezes last is a little thicker at 2 m/s
-// (R/dx = 8: 2.20 s at 1 m/s against 2.73 s at 2 m/s; R/dx = 20: 1.57 against 1.77 s).
-TEST_CASE("Hu et al. with physical ice: icing time falls with impact speed", "[acceptance][paper][!mayfail]") {
+// With ice of its own conductivity (eq. 31-33 off) the trend is the spreading's: the faster drop spreads
+// thinner. It failed while each run had its own sound speed (20 U), whose self-similar spreading left the
+// centre column a little thicker at 2 m/s (R/dx = 8: 2.20 s at 1 m/s against 2.73 s); with the study's
+// one sound speed, measured 2.932 against 2.748 s (R/dx = 20: 3.369 / 2.023 / 1.794 / 1.739 s at 1 / 1.4 /
+// 1.7 / 2 m/s).
+TEST_CASE("Hu et al. with physical ice: icing time falls with impact speed", "[acceptance][paper]") {
   auto physical = [](double v) { DropletImpact d = hu_case(v, 8); d.ice.enabled = false; return run(d); };
   const Outcome slow = physical(1.0), fast = physical(2.0);
   INFO("icing time " << slow.icing_time << " s at 1 m/s, " << fast.icing_time << " s at 2 m/s");

@@ -20,6 +20,9 @@ TEST_CASE("bad droplet parameters name the key, value and range", "[input]") {
   d.contact_angle_deg = 190.0;
   CHECK_THROWS_WITH(make_setup(droplet_on_wall<2>(d)), ContainsSubstring("contact_angle") && ContainsSubstring("(0, 180)"));
   CHECK_THROWS_WITH(weber_case(-1.0), ContainsSubstring("Weber number"));
+  d = DropletImpact{};
+  d.sweep_speed = -2.0;
+  CHECK_THROWS_WITH(droplet_on_wall<2>(d), ContainsSubstring("sweep speed") && ContainsSubstring("[0, 50) m/s"));
 }
 
 TEST_CASE("a sound speed far too low is detected and named", "[input][instability]") {

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+// The sound speed a droplet impact gets (eq. 7): 20 times the impact speed, or the speed sweep's fastest.
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/matchers/catch_matchers_floating_point.hpp>
+import rime;
+
+using namespace rime;
+using Catch::Matchers::WithinRel;
+
+TEST_CASE("a droplet impact's sound speed is 20 times its speed", "[cases]") {
+  DropletImpact d;
+  d.speed = 1.0;
+  CHECK_THAT(droplet_on_wall<2>(d).sound_speed, WithinRel(20.0, 1e-12));
+  d.speed = 2.0;
+  CHECK_THAT(droplet_on_wall<3>(d).sound_speed, WithinRel(40.0, 1e-12));
+  d.sound_speed = 55.0;  // given: taken as it is
+  CHECK(droplet_on_wall<2>(d).sound_speed == 55.0);
+}
+
+// The artificial viscosity alpha h c / 8 goes with c: tied to each run's speed, it would make the slow
+// impacts of a sweep less viscous than the fast ones, where water's viscosity is the same in all.
+TEST_CASE("every run of a speed sweep has the sweep's one sound speed", "[cases]") {
+  DropletImpact d;
+  d.speed = 1.0;
+  d.sweep_speed = 2.0;
+  CHECK_THAT(droplet_on_wall<2>(d).sound_speed, WithinRel(40.0, 1e-12));
+  d.speed = 3.0;  // faster than the sweep said: its own speed rules
+  CHECK_THAT(droplet_on_wall<2>(d).sound_speed, WithinRel(60.0, 1e-12));
+  for (double v : {1.0, 1.4, 1.7, 2.0}) CHECK_THAT(droplet_on_wall<2>(hu_case(v, 8)).sound_speed, WithinRel(40.0, 1e-12));
+  // the capillary bound still holds where it is larger: a fine lattice's shortest wave
+  DropletImpact fine = hu_case(1.0, 400);
+  fine.sigma = 1.0;
+  CHECK(droplet_on_wall<2>(fine).sound_speed > 40.0);
+}
