@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The Hu impact in 3-D, flow only, against the 3-D maximum-spreading correlations (Pasandideh-Fard,
 // Clanet, Roisman, Laan, Scheller-Bousfield; data/beta_max_correlations_3d.csv), and its first instants
-// against Wagner's theory. A spreading run takes 4-8 minutes on 2 cores, so these are hidden from CI:
+// against Wagner's theory. The four spreading runs take 8 minutes on 2 cores, so these are hidden from CI:
 // ./build/default/tests/rime_acceptance "[3d]".
 #include <catch2/catch_test_macros.hpp>
 #include <algorithm>
@@ -50,9 +50,10 @@ SpreadingCorrelations correlations(double speed) {
 }
 }  // namespace
 
-// Measured at R/dx = 8 (15.5 min for the four on 2 threads): 2.678 / 3.115 / 3.176 / 2.954 at 1 / 1.4 / 1.7 /
-// 2 m/s; it falls from 1.7 to 2 m/s. At 2 m/s the lamella is about 1.2 spacings thick at its maximum.
-TEST_CASE("3-D Hu impact: the first spreading maximum rises with impact speed", "[.][3d][acceptance][!mayfail]") {
+// Measured at R/dx = 8 with the study's one sound speed (8.4 min for the three tests on 2 threads): 2.151 /
+// 2.520 / 2.586 / 2.954 at 1 / 1.4 / 1.7 / 2 m/s. With each run at 20 U it fell from 1.7 to 2 m/s (2.678 /
+// 3.115 / 3.176 / 2.954). At 2 m/s the lamella is about 1.2 spacings thick at its maximum.
+TEST_CASE("3-D Hu impact: the first spreading maximum rises with impact speed", "[.][3d][acceptance]") {
   const auto& b = maxima();
   for (std::size_t k = 1; k < b.size(); ++k) {
     INFO("D_max/D_0 " << b[k - 1] << " at " << speeds()[k - 1] << " m/s, " << b[k] << " at " << speeds()[k] << " m/s");
@@ -61,8 +62,9 @@ TEST_CASE("3-D Hu impact: the first spreading maximum rises with impact speed", 
 }
 
 // Between the lowest and the highest of the correlations (their spread is the uncertainty of the
-// reference: 2.21-3.33 at 1 m/s, 3.12-4.06 at 2 m/s). Measured: inside at 1, 1.4 and 1.7 m/s, 5.3 % below
-// the lowest (Clanet) at 2 m/s.
+// reference: 2.21-3.33 at 1 m/s, 3.12-4.06 at 2 m/s). Measured: 2.5 / 3.4 / 10.1 / 5.3 % below the lowest
+// (Clanet) at 1 / 1.4 / 1.7 / 2 m/s; with each run at 20 U inside at 1-1.7 m/s, the friction of the
+// artificial viscosity being lower there (README, Model decisions: sound speed).
 TEST_CASE("3-D Hu impact: the first spreading maximum lies within the correlations' spread", "[.][3d][acceptance][!mayfail]") {
   const auto& b = maxima();
   for (std::size_t k = 0; k < b.size(); ++k) {
