@@ -76,6 +76,8 @@ int sweep(const SweepArgs& a) {
   std::vector<std::string> errors(n);
   std::atomic<std::size_t> next{0};
   std::mutex print;
+  // one sound speed for a velocity sweep, so that its runs share the artificial viscosity alpha h c / 8
+  const double fastest = name == "velocity" ? *std::max_element(values.begin(), values.end()) : 0.0;
   auto work = [&] {
     omp_set_num_threads(std::max(1, cores / workers));
     for (std::size_t k; (k = next++) < n;) {
@@ -86,8 +88,7 @@ int sweep(const SweepArgs& a) {
       else r.weber = v;
       r.swept = name;
       r.swept_value = v;
-      // one sound speed for the whole sweep, so its runs share the artificial viscosity alpha h c / 8
-      if (name == "velocity") r.sweep_speed = *std::max_element(values.begin(), values.end());
+      r.sweep_speed = fastest;
       r.out = a.base.out + "/" + fmt::format("{}_{:g}", name, v);
       r.quiet = a.base.quiet || workers > 1;
       r.checkpoint_seconds = 0.0;  // a sweep is rerun, not resumed: each case takes minutes
