@@ -221,14 +221,15 @@ TEST_CASE("Chen et al.: freezing starts in the bottom layer", "[acceptance][pape
 }
 
 // The front's direction, not the first particle (which at R/dx = 8 froze beyond the contact line).
-// Known to fail at finer resolution (the next test): a contact-layer particle freezes in a time that goes
+// Passes here (R/dx = 8: inner / outer medians 0.244 / 0.193 s), so it guards the order; known to fail
+// at finer resolution (the next test, which alone keeps [!mayfail]): a contact-layer particle freezes in a time that goes
 // with its own height above the wall, which the impact leaves between 0.5 and 1 spacing (correlation
 // 0.85-0.90 at R/dx = 8-20), and about as dx^2, long before the liquid above it is felt (h^2 / alpha of
 // water: 0.25 s for the 3 spacings at the edge, R/dx = 16). At equal height (a fit of log t on log z and
 // x) log t changes by -0.19 / -0.02 / +0.03 / +0.20 from the axis to the contact line at R/dx = 8 / 12 /
 // 16 / 20: only the coarsest lattice, whose bottom layer takes as long to freeze as heat takes to cross
 // the edge, freezes from the edge.
-TEST_CASE("Chen et al.: in the bottom layer freezing runs from the edge to the middle", "[acceptance][paper][!mayfail]") {
+TEST_CASE("Chen et al.: in the bottom layer freezing runs from the edge to the middle", "[acceptance][paper]") {
   const Outcome& r = chen();
   INFO("median freezing time of the contact layer's inner half " << r.bottom_inner_median << " s, of its outer half "
                                                                  << r.bottom_outer_median << " s");
