@@ -53,6 +53,9 @@ struct RunSummary {
   double output_seconds = 0.0;      // writing HDF5, CSV, checkpoints and charts
   double solver_seconds[7] = {};    // StepTimes: neighbours, wall, colour, normal, rates sweeps, update, heat solve
   std::string h5, xdmf, csv;
+  // the observers at each row of run.csv written by this process (a resumed run: from its resume on)
+  std::vector<double> t, spreading, frozen_fraction;
+  double flow_end = 0.0;            // s, the last flow-stage snapshot's time
 };
 // `stop`: polled after every step; non-zero ends the run with a checkpoint (the signal number).
 RunSummary run_case(const RunArgs&, const std::string& stem, const volatile std::sig_atomic_t* stop = nullptr);

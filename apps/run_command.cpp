@@ -142,14 +142,20 @@ template <int D> RunSummary run_case_in(const RunArgs& a, const DropletImpact& d
     }
     if (last) cloud_chart(s, a.out + "/" + stem + "_cloud_final.svg", c.dx);
     const double row_interval = s.stage == Stage::flow ? a.every / 10.0 : 1e-3;
-    if (s.t >= loop.next_fields || last) {
+    const bool fields = s.t >= loop.next_fields || last, row = fields || s.t >= loop.next_row;
+    if (fields) {
       writer->write_fields(s);
       loop.next_fields = s.stage == Stage::flow ? s.t + a.every : s.t * 1.5 + a.every;
-      loop.next_row = s.t + row_interval;
-    } else if (s.t >= loop.next_row) {
+    } else if (row) {
       writer->write_observers(s);
-      loop.next_row = s.t + row_interval;
     }
+    if (row) {
+      loop.next_row = s.t + row_interval;
+      r.t.push_back(s.t);
+      r.spreading.push_back(s.obs.spreading);
+      r.frozen_fraction.push_back(s.obs.frozen_fraction);
+    }
+    if (s.stage == Stage::flow) r.flow_end = s.t;
     output_watch.reset();
     if (!a.quiet && (wall() >= next_print || last)) {
       const double progress = std::max(s.obs.frozen_fraction, s.stage == Stage::flow ? 0.0 : 0.01);

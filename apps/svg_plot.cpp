@@ -63,7 +63,7 @@ void write_svg_plot(const std::string& path, const std::string& title, const std
       if (std::isfinite(s.y[i])) pts += std::to_string(X(s.x[i])) + "," + std::to_string(Y(s.y[i])) + " ";
     o << "<polyline fill=\"none\" stroke=\"" << c << "\" stroke-width=\"2\"" << (s.reference ? " stroke-dasharray=\"6,4\"" : "")
       << " points=\"" << pts << "\"/>\n";
-    if (!s.reference)
+    if (s.markers && !s.reference)
       for (std::size_t i = 0; i < s.x.size(); ++i)
         if (std::isfinite(s.y[i])) o << "<circle cx=\"" << X(s.x[i]) << "\" cy=\"" << Y(s.y[i]) << "\" r=\"4\" fill=\"" << c << "\"/>\n";
     const double ly = T + 16 + 20 * k;

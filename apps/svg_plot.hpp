@@ -10,6 +10,7 @@ struct Series {
   std::string name;
   std::vector<double> x, y;
   bool reference = false;  // drawn dashed, without markers
+  bool markers = true;     // a dot at each point (off for time curves of hundreds of rows)
 };
 
 void write_svg_plot(const std::string& path, const std::string& title, const std::string& xlabel,

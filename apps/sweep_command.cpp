@@ -61,6 +61,27 @@ std::vector<Series> spreading_references(const std::string& data_dir) {
   }
   return out;
 }
+// Every run's curves in one plot each: the spreading through the flow stage against t in ms (in the
+// heat stage the liquid is held where it lies), the frozen fraction through the heat stage against t in s.
+void write_curves(const std::string& out, const std::string& preset, const std::string& name, const std::vector<double>& values,
+                  const std::vector<RunSummary>& results, const std::vector<std::string>& errors, bool heat) {
+  std::vector<Series> spreading, frozen;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (!errors[k].empty()) continue;
+    const RunSummary& r = results[k];
+    const std::string label = fmt::format("{} = {:g}", name, values[k]);
+    Series beta{label, {}, {}, false, false}, phi{label, {}, {}, false, false};
+    for (std::size_t i = 0; i < r.t.size(); ++i) {
+      if (r.t[i] <= r.flow_end) { beta.x.push_back(1e3 * r.t[i]); beta.y.push_back(r.spreading[i]); }
+      phi.x.push_back(r.t[i]);
+      phi.y.push_back(r.frozen_fraction[i]);
+    }
+    spreading.push_back(std::move(beta));
+    frozen.push_back(std::move(phi));
+  }
+  write_svg_plot(out + "/sweep_spreading.svg", "spreading in the flow stage, case " + preset, "t, ms", "R / R_d", spreading);
+  if (heat) write_svg_plot(out + "/sweep_frozen_fraction.svg", "frozen fraction, case " + preset, "t, s", "frozen fraction", frozen);
+}
 }  // namespace
 
 int sweep(const SweepArgs& a) {
@@ -136,13 +157,14 @@ int sweep(const SweepArgs& a) {
     for (auto& s : spreading_references(a.data_dir)) spread.push_back(s);
   write_svg_plot(a.base.out + "/sweep_beta_max.svg", "maximum spreading, case " + a.base.preset, label.at(name), "R_max / R_d", spread);
   write_svg_plot(a.base.out + "/sweep_icing_time.svg", "icing time, case " + a.base.preset, label.at(name), "icing time, s", {icing});
+  write_curves(a.base.out, a.base.preset, name, values, results, errors, !a.base.flow_only);
   std::ofstream gp(a.base.out + "/plot_sweep.gp");
   gp << "# redraws the sweep plots from sweep.csv: gnuplot plot_sweep.gp\nset datafile separator ','\nset terminal svg\n"
      << "set output 'sweep_beta_max_gnuplot.svg'\nset xlabel '" << label.at(name) << "'\nset ylabel 'R_max / R_d'\n"
      << "plot 'sweep.csv' using 1:2 with linespoints title 'rime (2-D)'\n"
      << "set output 'sweep_icing_time_gnuplot.svg'\nset ylabel 'icing time, s'\n"
      << "plot 'sweep.csv' using 1:4 with linespoints title 'rime (2-D)'\n";
-  fmt::print("wrote {}, {}/sweep_beta_max.svg, {}/sweep_icing_time.svg\n", table, a.base.out, a.base.out);
+  fmt::print("wrote {}, {}/sweep_{{beta_max,icing_time,spreading{}}}.svg\n", table, a.base.out, a.base.flow_only ? "" : ",frozen_fraction");
   const auto failed = std::count_if(errors.begin(), errors.end(), [](const std::string& e) { return !e.empty(); });
   if (failed) fmt::print(stderr, "rime: {} of {} runs failed (their rows are NaN)\n", failed, n);
   return failed ? 1 : 0;

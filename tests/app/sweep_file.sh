@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # `rime sweep --file`: the swept variable wins over the file's value (it used to run every row at the
-# file's speed), and the table's header gives the resolution the file set.
+# file's speed), the table's header gives the resolution the file set, and every run's curves are plotted.
 set -euo pipefail
 rime=$1 out=$2
 rm -rf "$out" && mkdir -p "$out"
@@ -11,3 +11,9 @@ grep -q "R/dx = 5;" "$out/sweep/sweep.csv"
 # a flow stage of 1 R/U: 1.3 ms at 1 m/s, 0.65 ms at 2 m/s
 awk -F, 'END { exit !($1 >= 0.0013 && $1 < 0.00132) }' "$out/sweep/velocity_1/run.csv"
 awk -F, 'END { exit !($1 >= 0.00065 && $1 < 0.00066) }' "$out/sweep/velocity_2/run.csv"
+# every run's spreading curve in one plot; no frozen-fraction plot without a heat stage
+[ "$(grep -c '<polyline' "$out/sweep/sweep_spreading.svg")" -eq 2 ]
+[ ! -e "$out/sweep/sweep_frozen_fraction.svg" ]
+# with one, its curves too
+"$rime" sweep --case hu --vary velocity=1,2 --resolution 4 --t-end 0.05 --quiet --out "$out/heat" > "$out.log"
+[ "$(grep -c '<polyline' "$out/heat/sweep_frozen_fraction.svg")" -eq 2 ]
