@@ -61,6 +61,11 @@ struct RunSummary {
 RunSummary run_case(const RunArgs&, const std::string& stem, const volatile std::sig_atomic_t* stop = nullptr);
 int run(const RunArgs&);
 
+// The runs' curves, one plot each: `stem`_spreading.svg (R/R_d through the flow stage against t in ms;
+// in the heat stage the liquid is held where it lies) and, with `heat`, `stem`_frozen_fraction.svg.
+struct LabelledRun { std::string label; const RunSummary* run; };
+void write_curve_plots(const std::string& stem, const std::string& what, const std::vector<LabelledRun>& runs, bool heat);
+
 struct SweepArgs {
   RunArgs base;
   std::string vary;                // name=v1,v2,...: velocity | wall_temperature | weber

@@ -187,6 +187,22 @@ template <int D> RunSummary run_case_in(const RunArgs& a, const DropletImpact& d
 }
 }  // namespace
 
+void write_curve_plots(const std::string& stem, const std::string& what, const std::vector<LabelledRun>& runs, bool heat) {
+  std::vector<Series> spreading, frozen;
+  for (const auto& [label, r] : runs) {
+    Series beta{label, {}, {}, false, false}, phi{label, {}, {}, false, false};
+    for (std::size_t i = 0; i < r->t.size(); ++i) {
+      if (r->t[i] <= r->flow_end) { beta.x.push_back(1e3 * r->t[i]); beta.y.push_back(r->spreading[i]); }
+      phi.x.push_back(r->t[i]);
+      phi.y.push_back(r->frozen_fraction[i]);
+    }
+    spreading.push_back(std::move(beta));
+    frozen.push_back(std::move(phi));
+  }
+  write_svg_plot(stem + "_spreading.svg", "spreading in the flow stage, " + what, "t, ms", "R / R_d", spreading);
+  if (heat) write_svg_plot(stem + "_frozen_fraction.svg", "frozen fraction, " + what, "t, s", "frozen fraction", frozen);
+}
+
 RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile std::sig_atomic_t* stop) {
   const DropletImpact d = impact_from(a);
   require(d.wall_temperature < 0.0, "wall temperature", d.wall_temperature, "< 0 C for a freezing study");
@@ -226,6 +242,9 @@ int run(const RunArgs& a) {
                r.interrupted, r.steps, a.out, a.out);
     return 128 + r.interrupted;
   }
+  if (a.resume.empty())  // a resumed run has this process's rows only: its curves are in run.csv
+    write_curve_plots(a.out + "/run", "case " + (a.case_file.empty() ? a.preset : a.case_file),
+                      {{a.dimensions == 3 ? "rime (3-D)" : "rime (2-D)", &r}}, !a.flow_only);
   fmt::print("\nsummary\n");
   fmt::print("  beta_max (wetted R/R_d)      {:.3f}\n", r.beta_max);
   fmt::print("  max lateral extent / R_d     {:.3f}\n", r.extent_max);

@@ -61,27 +61,6 @@ std::vector<Series> spreading_references(const std::string& data_dir) {
   }
   return out;
 }
-// Every run's curves in one plot each: the spreading through the flow stage against t in ms (in the
-// heat stage the liquid is held where it lies), the frozen fraction through the heat stage against t in s.
-void write_curves(const std::string& out, const std::string& preset, const std::string& name, const std::vector<double>& values,
-                  const std::vector<RunSummary>& results, const std::vector<std::string>& errors, bool heat) {
-  std::vector<Series> spreading, frozen;
-  for (std::size_t k = 0; k < values.size(); ++k) {
-    if (!errors[k].empty()) continue;
-    const RunSummary& r = results[k];
-    const std::string label = fmt::format("{} = {:g}", name, values[k]);
-    Series beta{label, {}, {}, false, false}, phi{label, {}, {}, false, false};
-    for (std::size_t i = 0; i < r.t.size(); ++i) {
-      if (r.t[i] <= r.flow_end) { beta.x.push_back(1e3 * r.t[i]); beta.y.push_back(r.spreading[i]); }
-      phi.x.push_back(r.t[i]);
-      phi.y.push_back(r.frozen_fraction[i]);
-    }
-    spreading.push_back(std::move(beta));
-    frozen.push_back(std::move(phi));
-  }
-  write_svg_plot(out + "/sweep_spreading.svg", "spreading in the flow stage, case " + preset, "t, ms", "R / R_d", spreading);
-  if (heat) write_svg_plot(out + "/sweep_frozen_fraction.svg", "frozen fraction, case " + preset, "t, s", "frozen fraction", frozen);
-}
 }  // namespace
 
 int sweep(const SweepArgs& a) {
@@ -157,7 +136,10 @@ int sweep(const SweepArgs& a) {
     for (auto& s : spreading_references(a.data_dir)) spread.push_back(s);
   write_svg_plot(a.base.out + "/sweep_beta_max.svg", "maximum spreading, case " + a.base.preset, label.at(name), "R_max / R_d", spread);
   write_svg_plot(a.base.out + "/sweep_icing_time.svg", "icing time, case " + a.base.preset, label.at(name), "icing time, s", {icing});
-  write_curves(a.base.out, a.base.preset, name, values, results, errors, !a.base.flow_only);
+  std::vector<LabelledRun> done;
+  for (std::size_t k = 0; k < n; ++k)
+    if (errors[k].empty()) done.push_back({fmt::format("{} = {:g}", name, values[k]), &results[k]});
+  write_curve_plots(a.base.out + "/sweep", "case " + a.base.preset, done, !a.base.flow_only);
   std::ofstream gp(a.base.out + "/plot_sweep.gp");
   gp << "# redraws the sweep plots from sweep.csv: gnuplot plot_sweep.gp\nset datafile separator ','\nset terminal svg\n"
      << "set output 'sweep_beta_max_gnuplot.svg'\nset xlabel '" << label.at(name) << "'\nset ylabel 'R_max / R_d'\n"

@@ -9,6 +9,9 @@ rm -rf "$out"
 grep -q "icing time *none (--flow-only)" "$out.log"
 # t, frozen_fraction and heat_to_wall of the last row
 awk -F, 'END { exit !($1 >= 0.0026 && $1 < 0.00262 && $7 == 0 && $12 == 0) }' "$out/run.csv"
+# its spreading curve is plotted; there is no frozen fraction to plot
+grep -q '<polyline' "$out/run_spreading.svg"
+[ ! -e "$out/run_frozen_fraction.svg" ]
 # --flow-times gives the flow stage in droplet times R/U: 2 R/U = 1.3 ms at 2 m/s
 rm -rf "$out"
 "$rime" run --case hu --resolution 4 --flow-only --flow-times 2 --quiet --out "$out" > "$out.log"
