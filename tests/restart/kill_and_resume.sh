@@ -10,14 +10,19 @@ rm -rf "$work"
 mkdir -p "$work"
 args=(run --case hu --resolution 6 --t-end 10 --checkpoint-steps 100 --quiet)
 
+start=$(date +%s%N)
 "$rime" "${args[@]}" --out "$work/whole" > /dev/null
+whole_ms=$(( ($(date +%s%N) - start) / 1000000 ))  # the uninterrupted run's wall time
 
 interrupt() {  # signal, directory: start a run, wait for its first checkpoint, then signal it a random moment later
   local signal=$1 dir=$2
   "$rime" "${args[@]}" --out "$dir" > /dev/null 2>&1 &
   local pid=$!
   while [ ! -f "$dir/checkpoint.h5" ]; do sleep 0.02; done
-  sleep "0.$((RANDOM % 90 + 10))"
+  # 5-50 % of the whole run's time later: within the run on a fast machine as on a slow one (a fixed
+  # 0.1-1 s outlasted the run once it took 1 s)
+  local ms=$(( whole_ms * (5 + RANDOM % 46) / 100 ))
+  sleep "$((ms / 1000)).$(printf '%03d' $((ms % 1000)))"
   kill -s "$signal" "$pid" || { echo "the run ended before SIG$signal"; exit 1; }
   local rc=0
   wait "$pid" || rc=$?
