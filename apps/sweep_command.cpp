@@ -143,9 +143,9 @@ int sweep(const SweepArgs& a) {
   std::ofstream gp(a.base.out + "/plot_sweep.gp");
   gp << "# redraws the sweep plots from sweep.csv: gnuplot plot_sweep.gp\nset datafile separator ','\nset terminal svg\n"
      << "set output 'sweep_beta_max_gnuplot.svg'\nset xlabel '" << label.at(name) << "'\nset ylabel 'R_max / R_d'\n"
-     << "plot 'sweep.csv' using 1:2 with linespoints title 'rime (2-D)'\n"
+     << "plot 'sweep.csv' using 1:2 with linespoints title '" << model << "'\n"
      << "set output 'sweep_icing_time_gnuplot.svg'\nset ylabel 'icing time, s'\n"
-     << "plot 'sweep.csv' using 1:4 with linespoints title 'rime (2-D)'\n";
+     << "plot 'sweep.csv' using 1:4 with linespoints title '" << model << "'\n";
   fmt::print("wrote {}, {}/sweep_{{beta_max,icing_time,spreading{}}}.svg\n", table, a.base.out, a.base.flow_only ? "" : ",frozen_fraction");
   const auto failed = std::count_if(errors.begin(), errors.end(), [](const std::string& e) { return !e.empty(); });
   if (failed) fmt::print(stderr, "rime: {} of {} runs failed (their rows are NaN)\n", failed, n);
