@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `rime sweep`: runs one study (velocity, wall temperature or Weber number), writes a table, SVG plots
-// with the reference curves of data/ overlaid, and a gnuplot script that redraws them from the table.
+// with the reference curves of data/ overlaid, and a gnuplot script that redraws them from the files.
 #include "commands.hpp"
 #include "svg_plot.hpp"
 #include <algorithm>
@@ -61,6 +61,37 @@ std::vector<Series> spreading_references(const std::string& data_dir) {
   }
   return out;
 }
+
+std::string run_dir(const std::string& name, double value) { return fmt::format("{}_{:g}", name, value); }
+
+// plot_sweep.gp redraws the sweep's plots from its files (sweep.csv and each run's run.csv, columns by
+// their header names); a flow-only sweep has no icing time or frozen fraction to draw.
+void write_gnuplot_script(const std::string& out, const std::string& xlabel, const std::string& model,
+                          const std::vector<LabelledRun>& runs, const std::vector<std::string>& dirs, bool heat) {
+  double flow_end = 0.0;
+  for (const auto& r : runs) flow_end = std::max(flow_end, r.run->flow_end);
+  std::ofstream gp(out + "/plot_sweep.gp");
+  gp << "# redraws the sweep plots from sweep.csv and the runs' run.csv: gnuplot plot_sweep.gp\n"
+     << "set datafile separator ','\nset datafile columnheaders\nset terminal svg\n"
+     << "set output 'sweep_beta_max_gnuplot.svg'\nset xlabel '" << xlabel << "'\nset ylabel 'R_max / R_d'\n"
+     << "plot 'sweep.csv' using 1:'beta_max' with linespoints title '" << model << "'\n";
+  // gnuplot stops on a column with no finite value: no plot of icing times that no run reached
+  if (std::any_of(runs.begin(), runs.end(), [](const LabelledRun& r) { return std::isfinite(r.run->icing_time); }))
+    gp << "set output 'sweep_icing_time_gnuplot.svg'\nset ylabel 'icing time, s'\n"
+       << "plot 'sweep.csv' using 1:'icing_time' with linespoints title '" << model << "'\n";
+  auto curves = [&](const std::string& x, const std::string& y) {
+    std::string s = "plot";
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      s += fmt::format("{} '{}/run.csv' using ({}):'{}' with lines title '{}'", k ? "," : "", dirs[k], x, y, runs[k].label);
+    return s + "\n";
+  };
+  if (runs.empty()) return;
+  gp << "set output 'sweep_spreading_gnuplot.svg'\nset xlabel 't, ms'\nset ylabel 'R / R_d'\n"
+     << fmt::format("set xrange [0:{:g}]\n", 1e3 * flow_end) << curves("1e3*column('t')", "spreading");
+  if (heat)
+    gp << "set output 'sweep_frozen_fraction_gnuplot.svg'\nset xlabel 't, s'\nset ylabel 'frozen fraction'\nset xrange [*:*]\n"
+       << curves("column('t')", "frozen_fraction");
+}
 }  // namespace
 
 int sweep(const SweepArgs& a) {
@@ -89,7 +120,7 @@ int sweep(const SweepArgs& a) {
       r.swept = name;
       r.swept_value = v;
       r.sweep_speed = fastest;
-      r.out = a.base.out + "/" + fmt::format("{}_{:g}", name, v);
+      r.out = a.base.out + "/" + run_dir(name, v);
       r.quiet = a.base.quiet || workers > 1;
       r.checkpoint_seconds = 0.0;  // a sweep is rerun, not resumed: each case takes minutes
       try {
@@ -137,15 +168,14 @@ int sweep(const SweepArgs& a) {
   write_svg_plot(a.base.out + "/sweep_beta_max.svg", "maximum spreading, case " + a.base.preset, label.at(name), "R_max / R_d", spread);
   write_svg_plot(a.base.out + "/sweep_icing_time.svg", "icing time, case " + a.base.preset, label.at(name), "icing time, s", {icing});
   std::vector<LabelledRun> done;
+  std::vector<std::string> dirs;
   for (std::size_t k = 0; k < n; ++k)
-    if (errors[k].empty()) done.push_back({fmt::format("{} = {:g}", name, values[k]), &results[k]});
+    if (errors[k].empty()) {
+      done.push_back({fmt::format("{} = {:g}", name, values[k]), &results[k]});
+      dirs.push_back(run_dir(name, values[k]));
+    }
   write_curve_plots(a.base.out + "/sweep", "case " + a.base.preset, done, !a.base.flow_only);
-  std::ofstream gp(a.base.out + "/plot_sweep.gp");
-  gp << "# redraws the sweep plots from sweep.csv: gnuplot plot_sweep.gp\nset datafile separator ','\nset terminal svg\n"
-     << "set output 'sweep_beta_max_gnuplot.svg'\nset xlabel '" << label.at(name) << "'\nset ylabel 'R_max / R_d'\n"
-     << "plot 'sweep.csv' using 1:2 with linespoints title '" << model << "'\n"
-     << "set output 'sweep_icing_time_gnuplot.svg'\nset ylabel 'icing time, s'\n"
-     << "plot 'sweep.csv' using 1:4 with linespoints title '" << model << "'\n";
+  write_gnuplot_script(a.base.out, label.at(name), model, done, dirs, !a.base.flow_only);
   fmt::print("wrote {}, {}/sweep_{{beta_max,icing_time,spreading{}}}.svg\n", table, a.base.out, a.base.flow_only ? "" : ",frozen_fraction");
   const auto failed = std::count_if(errors.begin(), errors.end(), [](const std::string& e) { return !e.empty(); });
   if (failed) fmt::print(stderr, "rime: {} of {} runs failed (their rows are NaN)\n", failed, n);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # `rime sweep --file`: the swept variable wins over the file's value (it used to run every row at the
-# file's speed), the table's header gives the resolution the file set, and every run's curves are plotted.
+# file's speed), the table's header gives the resolution the file set, and every run's curves are plotted,
+# also by the gnuplot script (checked as text: gnuplot is not a dependency).
 set -euo pipefail
 rime=$1 out=$2
 rm -rf "$out" && mkdir -p "$out"
@@ -14,6 +15,15 @@ awk -F, 'END { exit !($1 >= 0.00065 && $1 < 0.00066) }' "$out/sweep/velocity_2/r
 # every run's spreading curve in one plot; no frozen-fraction plot without a heat stage
 [ "$(grep -c '<polyline' "$out/sweep/sweep_spreading.svg")" -eq 2 ]
 [ ! -e "$out/sweep/sweep_frozen_fraction.svg" ]
+gp=$out/sweep/plot_sweep.gp
+grep -q "'velocity_1/run.csv' using (1e3\*column('t')):'spreading'" "$gp"
+grep -q "'velocity_2/run.csv'" "$gp"
+# a flow-only sweep has no icing time: plotting that column stopped gnuplot with an error
+! grep -q "icing_time\|frozen_fraction" "$gp"
 # with one, its curves too
 "$rime" sweep --case hu --vary velocity=1,2 --resolution 4 --t-end 0.05 --quiet --out "$out/heat" > "$out.log"
 [ "$(grep -c '<polyline' "$out/heat/sweep_frozen_fraction.svg")" -eq 2 ]
+# no run freezes through by 0.05 s: no icing-time plot (a column of NaN stopped gnuplot), the other three
+! grep -q "icing_time" "$out/heat/plot_sweep.gp"
+[ "$(grep -o "_gnuplot.svg" "$out/heat/plot_sweep.gp" | wc -l)" -eq 3 ]
+if command -v gnuplot > /dev/null; then (cd "$out/heat" && gnuplot plot_sweep.gp) && (cd "$out/sweep" && gnuplot plot_sweep.gp); fi
