@@ -19,11 +19,11 @@ gp=$out/sweep/plot_sweep.gp
 grep -q "'velocity_1/run.csv' using (1e3\*column('t')):'spreading'" "$gp"
 grep -q "'velocity_2/run.csv'" "$gp"
 # a flow-only sweep has no icing time: plotting that column stopped gnuplot with an error
-! grep -q "icing_time\|frozen_fraction" "$gp"
+if grep -q "icing_time\|frozen_fraction" "$gp"; then exit 1; fi
 # with one, its curves too
 "$rime" sweep --case hu --vary velocity=1,2 --resolution 4 --t-end 0.05 --quiet --out "$out/heat" > "$out.log"
 [ "$(grep -c '<polyline' "$out/heat/sweep_frozen_fraction.svg")" -eq 2 ]
 # no run freezes through by 0.05 s: no icing-time plot (a column of NaN stopped gnuplot), the other three
-! grep -q "icing_time" "$out/heat/plot_sweep.gp"
+if grep -q "icing_time" "$out/heat/plot_sweep.gp"; then exit 1; fi
 [ "$(grep -o "_gnuplot.svg" "$out/heat/plot_sweep.gp" | wc -l)" -eq 3 ]
 if command -v gnuplot > /dev/null; then (cd "$out/heat" && gnuplot plot_sweep.gp) && (cd "$out/sweep" && gnuplot plot_sweep.gp); fi
