@@ -72,8 +72,9 @@ void write_gnuplot_script(const std::string& out, const std::string& xlabel, con
   for (const auto& r : runs) flow_end = std::max(flow_end, r.run->flow_end);
   std::ofstream gp(out + "/plot_sweep.gp");
   gp << "# redraws the sweep plots from sweep.csv and the runs' run.csv: gnuplot plot_sweep.gp\n"
-     << "set datafile separator ','\nset datafile columnheaders\nset terminal svg\n"
-     << "set output 'sweep_beta_max_gnuplot.svg'\nset xlabel '" << xlabel << "'\nset ylabel 'R_max / R_d'\n"
+     << "set datafile separator ','\nset datafile columnheaders\nset terminal svg\n";
+  if (runs.empty()) return;  // every run failed: no column has a value, and gnuplot stops on that
+  gp << "set output 'sweep_beta_max_gnuplot.svg'\nset xlabel '" << xlabel << "'\nset ylabel 'R_max / R_d'\n"
      << "plot 'sweep.csv' using 1:'beta_max' with linespoints title '" << model << "'\n";
   // gnuplot stops on a column with no finite value: no plot of icing times that no run reached
   if (std::any_of(runs.begin(), runs.end(), [](const LabelledRun& r) { return std::isfinite(r.run->icing_time); }))
@@ -85,7 +86,6 @@ void write_gnuplot_script(const std::string& out, const std::string& xlabel, con
       s += fmt::format("{} '{}/run.csv' using ({}):'{}' with lines title '{}'", k ? "," : "", dirs[k], x, y, runs[k].label);
     return s + "\n";
   };
-  if (runs.empty()) return;
   gp << "set output 'sweep_spreading_gnuplot.svg'\nset xlabel 't, ms'\nset ylabel 'R / R_d'\n"
      << fmt::format("set xrange [0:{:g}]\n", 1e3 * flow_end) << curves("1e3*column('t')", "spreading");
   if (heat)
