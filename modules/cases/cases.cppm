@@ -37,6 +37,12 @@ struct DropletImpact {
   double gap = 1.0;                 // initial gap between droplet and wall, in dx (0: touching)
   double artificial_stress = 0.0;   // epsilon of Monaghan's artificial stress (ModelOptions), 0: the paper's model
   double particle_shifting = 0.0;   // A of ParticleShifting (ModelOptions), 0: the paper's model
+  // alpha of eq. 9 (ModelOptions::alpha_pi). Its viscosity alpha h c / 8 halves with each halving of
+  // the spacing, so a resolution study at fixed alpha is one of a wall growing less viscous (README).
+  double artificial_viscosity = 0.1;
+  // > 0: artificial_viscosity is alpha at R/dx = this, and alpha goes with R/dx from there, so that
+  // alpha h c / 8 is the same at every resolution (0: alpha is artificial_viscosity at every R/dx)
+  int artificial_viscosity_cells = 0;
   SurfaceForce surface_force = SurfaceForce::shepard;  // closure of eq. 22-23 (ModelOptions)
   DensityDiffusionForm density_diffusion = DensityDiffusionForm::molteni_colagrossi;  // eq. 17 or Antuono's
   WallViscosity wall_viscosity = WallViscosity::approaching_only;  // eq. 9 against the wall (ModelOptions)
@@ -46,6 +52,11 @@ struct DropletImpact {
   // the physical conductivity.
   IceConductivityCorrection ice{};
 };
+
+// eq. 9's alpha as d runs: artificial_viscosity, scaled by R/dx / artificial_viscosity_cells where set.
+constexpr double artificial_viscosity_alpha(const DropletImpact& d) {
+  return d.artificial_viscosity_cells > 0 ? d.artificial_viscosity * d.cells / d.artificial_viscosity_cells : d.artificial_viscosity;
+}
 
 constexpr double default_wall_width(int D) { return D == 3 ? 9.0 : 20.0; }
 
@@ -60,6 +71,12 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   require(d.gap >= 0.0 && d.gap <= 100.0, "gap", d.gap, "[0, 100] dx");
   // 1.0 was unstable at R/dx = 20 (2 m/s); 0.5 prevents the impact's clusters
   require(d.artificial_stress >= 0.0 && d.artificial_stress <= 0.8, "artificial stress epsilon", d.artificial_stress, "[0, 0.8]");
+  require(d.artificial_viscosity > 0.0 && d.artificial_viscosity <= 1.0, "artificial viscosity alpha", d.artificial_viscosity,
+          "(0, 1] (0 blows up at impact)");
+  require(d.artificial_viscosity_cells >= 0 && d.artificial_viscosity_cells <= 400, "R/dx of the artificial viscosity",
+          d.artificial_viscosity_cells, "[0, 400] (0: alpha at every resolution)");
+  require(artificial_viscosity_alpha(d) <= 1.0, "artificial viscosity alpha at this resolution", artificial_viscosity_alpha(d),
+          "<= 1 (fewer cells, or a smaller alpha at artificial_viscosity_resolution)");
   require(d.ice.alpha0 > 0.0 && d.ice.alpha0 <= 10.0, "ice correction alpha_0", d.ice.alpha0, "(0, 10]");
   require(d.ice.X >= 0.0 && d.ice.X <= 1.0, "ice correction influence factor X", d.ice.X, "[0, 1]");
   Case<D> c;
@@ -88,6 +105,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   c.model.ice = d.ice;
   c.model.artificial_stress = d.artificial_stress;
   c.model.particle_shifting = d.particle_shifting;
+  c.model.alpha_pi = artificial_viscosity_alpha(d);
   c.model.surface_force = d.surface_force;
   c.model.density_diffusion = d.density_diffusion;
   c.model.wall_viscosity = d.wall_viscosity;

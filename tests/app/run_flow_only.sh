@@ -22,3 +22,10 @@ grep -q "excludes" "$out.err"
 # a flow stage of no length is refused (0 had run the default 4 R/U)
 if "$rime" run --case hu --resolution 4 --flow-only --flow-times 0 --quiet --out "$out" 2> "$out.err"; then exit 1; fi
 grep -q "flow-times" "$out.err"
+# the artificial viscosity held at its R/dx = 4 value: alpha = 0.1 * 8 / 4 = 0.2 at R/dx = 8, as run.h5 records
+rm -rf "$out"
+"$rime" run --case hu --resolution 8 --artificial-viscosity-resolution 4 --flow-only --flow-times 0.1 --quiet --out "$out" > "$out.log"
+h5dump -a /case/alpha_pi "$out/run.h5" | grep -q "(0): 0.2$"
+# ... and refused, naming it, where alpha would pass 1
+if "$rime" run --case hu --resolution 80 --artificial-viscosity-resolution 4 --flow-only --quiet --out "$out" 2> "$out.err"; then exit 1; fi
+grep -q "alpha at this resolution" "$out.err"

@@ -88,6 +88,17 @@ TEST_CASE("particle shifting is read from [numerics]", "[case-file]") {
   CHECK_THAT(error_of("[numerics]\nwall_viscosity = \"both\"\n"), ContainsSubstring("wall_viscosity"));
 }
 
+TEST_CASE("the artificial viscosity is read from [numerics] and reaches the model", "[case-file]") {
+  const DropletImpact d = parse("[numerics]\nartificial_viscosity = 0.2\n");
+  CHECK(d.artificial_viscosity == 0.2);
+  CHECK(droplet_on_wall<2>(d).model.alpha_pi == 0.2);
+  CHECK(droplet_on_wall<2>(parse("")).model.alpha_pi == 0.1);
+  CHECK_THAT(error_of("[numerics]\nartificial_viscosity = 0\n"), ContainsSubstring("numerics.artificial_viscosity = 0.000000 is out of range"));
+  const DropletImpact held = parse("[numerics]\nresolution = 40\nartificial_viscosity_resolution = 20\n");
+  CHECK(held.artificial_viscosity_cells == 20);
+  CHECK(droplet_on_wall<2>(held).model.alpha_pi == 0.2);
+}
+
 TEST_CASE("the dimensionless alternatives set sigma and mu", "[case-file]") {
   const DropletImpact d = parse("[droplet]\nspeed = 2.0\nradius = 1.3e-3\nreynolds = 5200\n[surface]\nweber = 144.4\n");
   CHECK(std::abs(water().rho * 2.0 * 2.6e-3 / d.viscosity - 5200.0) < 1e-9 * 5200.0);

@@ -23,6 +23,9 @@ TEST_CASE("bad droplet parameters name the key, value and range", "[input]") {
   d = DropletImpact{};
   d.sweep_speed = -2.0;
   CHECK_THROWS_WITH(droplet_on_wall<2>(d), ContainsSubstring("sweep speed") && ContainsSubstring("[0, 50) m/s"));
+  d = DropletImpact{};
+  d.artificial_viscosity = 0.0;
+  CHECK_THROWS_WITH(droplet_on_wall<2>(d), ContainsSubstring("artificial viscosity alpha") && ContainsSubstring("(0, 1]"));
 }
 
 TEST_CASE("a sound speed far too low is detected and named", "[input][instability]") {

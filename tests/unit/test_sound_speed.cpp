@@ -2,6 +2,7 @@
 // The sound speed a droplet impact gets (eq. 7): 20 times the impact speed, or the speed sweep's fastest.
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_floating_point.hpp>
+#include <catch2/matchers/catch_matchers_string.hpp>
 import rime;
 
 using namespace rime;
@@ -31,4 +32,19 @@ TEST_CASE("every run of a speed sweep has the sweep's one sound speed", "[cases]
   DropletImpact fine = hu_case(1.0, 400);
   fine.sigma = 1.0;
   CHECK(droplet_on_wall<2>(fine).sound_speed > 40.0);
+}
+
+// A resolution study at fixed alpha is one of a wall growing less viscous: alpha h c / 8 halves with h.
+// artificial_viscosity_cells holds it at its value at that R/dx instead.
+TEST_CASE("the artificial viscosity can be held at one resolution's value", "[cases]") {
+  auto viscosity = [](const Case<2>& c) { return c.model.alpha_pi * c.model.h_over_dx * c.dx * c.sound_speed / 8.0; };
+  DropletImpact coarse = hu_case(1.0, 20), fine = hu_case(1.0, 40);
+  CHECK_THAT(viscosity(droplet_on_wall<2>(fine)), WithinRel(0.5 * viscosity(droplet_on_wall<2>(coarse)), 1e-12));
+  coarse.artificial_viscosity_cells = fine.artificial_viscosity_cells = 20;
+  CHECK(droplet_on_wall<2>(coarse).model.alpha_pi == 0.1);
+  CHECK_THAT(droplet_on_wall<2>(fine).model.alpha_pi, WithinRel(0.2, 1e-12));
+  CHECK_THAT(viscosity(droplet_on_wall<2>(fine)), WithinRel(viscosity(droplet_on_wall<2>(coarse)), 1e-12));
+  DropletImpact too_fine = hu_case(1.0, 400);
+  too_fine.artificial_viscosity_cells = 20;  // alpha 2: beyond eq. 9's range
+  CHECK_THROWS_WITH(droplet_on_wall<2>(too_fine), Catch::Matchers::ContainsSubstring("alpha at this resolution"));
 }
