@@ -38,7 +38,7 @@ struct DropletImpact {
   double artificial_stress = 0.0;   // epsilon of Monaghan's artificial stress (ModelOptions), 0: the paper's model
   double particle_shifting = 0.0;   // A of ParticleShifting (ModelOptions), 0: the paper's model
   // alpha of eq. 9 (ModelOptions::alpha_pi). Its viscosity alpha h c / 8 halves with each halving of
-  // the spacing, so a resolution study at fixed alpha is one of a wall growing less viscous (README).
+  // the spacing, so a resolution study at fixed alpha is one of a liquid growing less viscous (README).
   double artificial_viscosity = 0.1;
   // > 0: artificial_viscosity is alpha at R/dx = this, and alpha goes with R/dx from there, so that
   // alpha h c / 8 is the same at every resolution (0: alpha is artificial_viscosity at every R/dx)
