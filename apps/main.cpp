@@ -55,6 +55,9 @@ void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
                 "alpha is --artificial-viscosity's at this R/dx and goes with R/dx, holding alpha h c / 8 (README)")
       ->check(CLI::Range(4, 400));
   c->add_option("--particle-shifting", r.particle_shifting, "A of Lind's particle shifting (0: off, the paper's model)")->check(CLI::Range(0.0, 6.0));
+  c->add_option("--particle-shifting-resolution", r.particle_shifting_resolution,
+                "A is --particle-shifting's at this R/dx and goes with R/dx, holding its diffusivity A h |v| (README)")
+      ->check(CLI::Range(4, 400));
 }
 
 // The command line of a run, as saved in its checkpoint, parsed again to rebuild its case.

@@ -56,6 +56,7 @@ DropletImpact impact_from(const RunArgs& a) {
   if (a.physical_ice) d.ice.enabled = false;
   if (a.flow_only) d.heat = false;
   if (a.particle_shifting >= 0.0) d.particle_shifting = a.particle_shifting;
+  if (a.particle_shifting_resolution > 0) d.particle_shifting_cells = a.particle_shifting_resolution;
   if (a.artificial_viscosity > 0.0) d.artificial_viscosity = a.artificial_viscosity;
   if (a.artificial_viscosity_resolution > 0) d.artificial_viscosity_cells = a.artificial_viscosity_resolution;
   d.sweep_speed = std::max(d.sweep_speed, a.sweep_speed);

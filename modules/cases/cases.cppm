@@ -37,6 +37,9 @@ struct DropletImpact {
   double gap = 1.0;                 // initial gap between droplet and wall, in dx (0: touching)
   double artificial_stress = 0.0;   // epsilon of Monaghan's artificial stress (ModelOptions), 0: the paper's model
   double particle_shifting = 0.0;   // A of ParticleShifting (ModelOptions), 0: the paper's model
+  // > 0: particle_shifting is A at R/dx = this, and A goes with R/dx from there, so that the shifting's
+  // diffusivity A h |v| is the same at every resolution, as artificial_viscosity_cells holds alpha's
+  int particle_shifting_cells = 0;
   // alpha of eq. 9 (ModelOptions::alpha_pi). Its viscosity alpha h c / 8 halves with each halving of
   // the spacing, so a resolution study at fixed alpha is one of a liquid growing less viscous (README).
   double artificial_viscosity = 0.1;
@@ -58,6 +61,11 @@ constexpr double artificial_viscosity_alpha(const DropletImpact& d) {
   return d.artificial_viscosity_cells > 0 ? d.artificial_viscosity * d.cells / d.artificial_viscosity_cells : d.artificial_viscosity;
 }
 
+// A of the particle shifting as d runs: particle_shifting, scaled by R/dx / particle_shifting_cells where set.
+constexpr double particle_shifting_A(const DropletImpact& d) {
+  return d.particle_shifting_cells > 0 ? d.particle_shifting * d.cells / d.particle_shifting_cells : d.particle_shifting;
+}
+
 constexpr double default_wall_width(int D) { return D == 3 ? 9.0 : 20.0; }
 
 // A droplet of radius R_d one spacing above a wall slab whose top face is z = 0, moving down at `speed`.
@@ -77,6 +85,11 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
           d.artificial_viscosity_cells, "[0, 400] (0: alpha at every resolution)");
   require(artificial_viscosity_alpha(d) <= 1.0, "artificial viscosity alpha at this resolution", artificial_viscosity_alpha(d),
           "<= 1 (fewer cells, or a smaller alpha at artificial_viscosity_resolution)");
+  require(d.particle_shifting >= 0.0 && d.particle_shifting <= 6.0, "particle shifting A", d.particle_shifting, "[0, 6]");
+  require(d.particle_shifting_cells >= 0 && d.particle_shifting_cells <= 400, "R/dx of the particle shifting",
+          d.particle_shifting_cells, "[0, 400] (0: A at every resolution)");
+  require(particle_shifting_A(d) <= 6.0, "particle shifting A at this resolution", particle_shifting_A(d),
+          "<= 6 (fewer cells, or a smaller A at particle_shifting_resolution)");
   require(d.ice.alpha0 > 0.0 && d.ice.alpha0 <= 10.0, "ice correction alpha_0", d.ice.alpha0, "(0, 10]");
   require(d.ice.X >= 0.0 && d.ice.X <= 1.0, "ice correction influence factor X", d.ice.X, "[0, 1]");
   Case<D> c;
@@ -104,7 +117,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   if (d.sound_speed <= 0.0) c.sound_speed = 2.0 * std::max(default_sound_speed(c), 10.0 * d.sweep_speed);
   c.model.ice = d.ice;
   c.model.artificial_stress = d.artificial_stress;
-  c.model.particle_shifting = d.particle_shifting;
+  c.model.particle_shifting = particle_shifting_A(d);
   c.model.alpha_pi = artificial_viscosity_alpha(d);
   c.model.surface_force = d.surface_force;
   c.model.density_diffusion = d.density_diffusion;

@@ -29,3 +29,10 @@ h5dump -a /case/alpha_pi "$out/run.h5" | grep -q "(0): 0.2$"
 # ... and refused, naming it, where alpha would pass 1
 if "$rime" run --case hu --resolution 80 --artificial-viscosity-resolution 4 --flow-only --quiet --out "$out" 2> "$out.err"; then exit 1; fi
 grep -q "alpha at this resolution" "$out.err"
+# the particle shifting held the same way: A = 0.5 * 8 / 4 = 1 at R/dx = 8
+rm -rf "$out"
+"$rime" run --case hu --resolution 8 --particle-shifting 0.5 --particle-shifting-resolution 4 --flow-only --flow-times 0.1 --quiet --out "$out" > "$out.log"
+h5dump -a /case/particle_shifting "$out/run.h5" | grep -q "(0): 1$"
+# ... and refused past Skillen et al.'s A = 6 (A = 10 at R/dx = 80)
+if "$rime" run --case hu --resolution 80 --particle-shifting 0.5 --particle-shifting-resolution 4 --flow-only --quiet --out "$out" 2> "$out.err"; then exit 1; fi
+grep -q "particle shifting A at this resolution" "$out.err"

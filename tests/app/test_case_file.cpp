@@ -78,6 +78,10 @@ artificial_stress = 0.3
 TEST_CASE("particle shifting is read from [numerics]", "[case-file]") {
   CHECK(parse("[numerics]\nparticle_shifting = 1.5\n").particle_shifting == 1.5);
   CHECK_THAT(error_of("[numerics]\nparticle_shifting = 7\n"), ContainsSubstring("numerics.particle_shifting = 7.000000 is out of range"));
+  const DropletImpact held = parse("[numerics]\nresolution = 40\nparticle_shifting = 0.25\nparticle_shifting_resolution = 20\n");
+  CHECK(held.particle_shifting_cells == 20);
+  CHECK(droplet_on_wall<2>(held).model.particle_shifting == 0.5);
+  CHECK_THAT(error_of("[numerics]\nparticle_shifting_resolution = 2\n"), ContainsSubstring("numerics.particle_shifting_resolution"));
   CHECK(parse("[numerics]\nsurface_force = \"consistent\"\n").surface_force == SurfaceForce::consistent);
   CHECK(parse("[numerics]\nsurface_force = \"consistent_normal\"\n").surface_force == SurfaceForce::consistent_normal);
   CHECK(parse("").surface_force == SurfaceForce::shepard);

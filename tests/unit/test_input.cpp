@@ -26,6 +26,9 @@ TEST_CASE("bad droplet parameters name the key, value and range", "[input]") {
   d = DropletImpact{};
   d.artificial_viscosity = 0.0;
   CHECK_THROWS_WITH(droplet_on_wall<2>(d), ContainsSubstring("artificial viscosity alpha") && ContainsSubstring("(0, 1]"));
+  d = DropletImpact{};
+  d.particle_shifting_cells = -20;
+  CHECK_THROWS_WITH(droplet_on_wall<2>(d), ContainsSubstring("R/dx of the particle shifting") && ContainsSubstring("[0, 400]"));
 }
 
 TEST_CASE("a sound speed far too low is detected and named", "[input][instability]") {

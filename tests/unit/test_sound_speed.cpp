@@ -48,3 +48,20 @@ TEST_CASE("the artificial viscosity can be held at one resolution's value", "[ca
   too_fine.artificial_viscosity_cells = 20;  // alpha 2: beyond eq. 9's range
   CHECK_THROWS_WITH(droplet_on_wall<2>(too_fine), Catch::Matchers::ContainsSubstring("alpha at this resolution"));
 }
+
+// The shifting's diffusivity A h |v| halves with h too; particle_shifting_cells holds it as alpha's.
+TEST_CASE("the particle shifting can be held at one resolution's value", "[cases]") {
+  auto diffusivity = [](const Case<2>& c) { return c.model.particle_shifting * c.model.h_over_dx * c.dx; };  // per |v|
+  DropletImpact coarse = hu_case(1.0, 20), fine = hu_case(1.0, 40);
+  coarse.particle_shifting = fine.particle_shifting = 0.25;
+  CHECK_THAT(diffusivity(droplet_on_wall<2>(fine)), WithinRel(0.5 * diffusivity(droplet_on_wall<2>(coarse)), 1e-12));
+  coarse.particle_shifting_cells = fine.particle_shifting_cells = 20;
+  CHECK(droplet_on_wall<2>(coarse).model.particle_shifting == 0.25);
+  CHECK_THAT(droplet_on_wall<2>(fine).model.particle_shifting, WithinRel(0.5, 1e-12));
+  CHECK_THAT(diffusivity(droplet_on_wall<2>(fine)), WithinRel(diffusivity(droplet_on_wall<2>(coarse)), 1e-12));
+  CHECK(droplet_on_wall<2>(hu_case(1.0, 40)).model.particle_shifting == 0.0);  // unset: the paper's model, off
+  DropletImpact too_fine = hu_case(1.0, 400);
+  too_fine.particle_shifting = 0.5;
+  too_fine.particle_shifting_cells = 20;  // A 10: beyond Skillen et al.'s range
+  CHECK_THROWS_WITH(droplet_on_wall<2>(too_fine), Catch::Matchers::ContainsSubstring("particle shifting A at this resolution"));
+}
