@@ -56,15 +56,16 @@ struct DropletImpact {
   IceConductivityCorrection ice{};
 };
 
-// eq. 9's alpha as d runs: artificial_viscosity, scaled by R/dx / artificial_viscosity_cells where set.
+// A coefficient given at R/dx = held_cells, run at R/dx = cells: scaled by cells / held_cells where
+// held_cells > 0, so that the coefficient times h is the same at every resolution.
+constexpr double held_at(double coefficient, int cells, int held_cells) {
+  return held_cells > 0 ? coefficient * cells / held_cells : coefficient;
+}
+// eq. 9's alpha and the particle shifting's A as d runs.
 constexpr double artificial_viscosity_alpha(const DropletImpact& d) {
-  return d.artificial_viscosity_cells > 0 ? d.artificial_viscosity * d.cells / d.artificial_viscosity_cells : d.artificial_viscosity;
+  return held_at(d.artificial_viscosity, d.cells, d.artificial_viscosity_cells);
 }
-
-// A of the particle shifting as d runs: particle_shifting, scaled by R/dx / particle_shifting_cells where set.
-constexpr double particle_shifting_A(const DropletImpact& d) {
-  return d.particle_shifting_cells > 0 ? d.particle_shifting * d.cells / d.particle_shifting_cells : d.particle_shifting;
-}
+constexpr double particle_shifting_A(const DropletImpact& d) { return held_at(d.particle_shifting, d.cells, d.particle_shifting_cells); }
 
 constexpr double default_wall_width(int D) { return D == 3 ? 9.0 : 20.0; }
 
