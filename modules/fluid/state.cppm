@@ -32,7 +32,10 @@ template <int D> struct AuxFields {
   std::vector<double> cbar;     // smoothed colour (eq. 19)
   std::vector<Vec<D>> n;        // colour gradient (eq. 20)
   std::vector<Vec<D>> nhat;     // unit normal, zero where |n| <= 0.01/h (eq. 21)
-  std::vector<double> lambda;   // thermal conductivity, W/(m K)
+  // Thermal conductivity, W/(m K), on a particle's two sides: toward colder neighbours and toward
+  // warmer ones. They differ only while it freezes or melts (MushyConductivity): its ice then lies on
+  // the cold side, its liquid on the warm side.
+  std::vector<double> lambda, lambda_warm;
   std::vector<Vec<D>> wall_normal;  // unit normal of a nearby wall (pointing out of it), zero far from walls
   std::vector<Vec<D>> surface;  // surface-tension acceleration (eq. 23), m/s^2; zero off the surface band
   // Antuono's delta-SPH only (empty otherwise), recomputed by each evaluation, so neither resized nor
@@ -42,11 +45,11 @@ template <int D> struct AuxFields {
   void resize(std::size_t N) {
     L.resize(N, Mat<D>::Identity()); c.resize(N, 1.0); cbar.resize(N, 0.0); wall_normal.resize(N, Vec<D>::Zero());
     surface.resize(N, Vec<D>::Zero());
-    n.resize(N, Vec<D>::Zero()); nhat.resize(N, Vec<D>::Zero()); lambda.resize(N, 0.0);
+    n.resize(N, Vec<D>::Zero()); nhat.resize(N, Vec<D>::Zero()); lambda.resize(N, 0.0); lambda_warm.resize(N, 0.0);
   }
   void permute(const std::vector<std::uint32_t>& order) {
     rime::permute(L, order); rime::permute(c, order); rime::permute(cbar, order); rime::permute(n, order);
-    rime::permute(nhat, order); rime::permute(lambda, order); rime::permute(wall_normal, order);
+    rime::permute(nhat, order); rime::permute(lambda, order); rime::permute(lambda_warm, order); rime::permute(wall_normal, order);
     rime::permute(surface, order);
   }
 };

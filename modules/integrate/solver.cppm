@@ -105,7 +105,10 @@ private:
   }
   void thermo_update() {
     const Stopwatch watch(times_.update);
-    if (S_.options.heat) update_thermodynamic_state(P_, S_.materials, aux_.lambda, lambda_ice_);
+    if (S_.options.heat) update_thermal_fields();
+  }
+  void update_thermal_fields() {
+    update_thermodynamic_state(P_, S_.materials, aux_.lambda, aux_.lambda_warm, lambda_ice_, S_.options.mushy_conductivity);
   }
   TimeStepBounds stable_bounds(bool flow) const;
   void reorder_by_cell();
@@ -172,7 +175,7 @@ Solver<D>::Solver(SolverSetup<D> setup)
   rates_.resize(N);
   for (auto m : P_.material) require(m < S_.materials.size(), "particle material index", m, "< number of materials");
   mark_walls_fixed();
-  update_thermodynamic_state(P_, S_.materials, aux_.lambda, lambda_ice_);  // T, phi, lambda from e
+  update_thermal_fields();  // T, phi and the conductivities from e
   evaluate(true);
 }
 
@@ -192,6 +195,8 @@ Solver<D>::Solver(SolverSetup<D> setup, const SolverState<D>& st)
           "saved solver state: particles", N, "equal to the saved state's");
   for (auto m : P_.material) require(m < S_.materials.size(), "particle material index", m, "< number of materials");
   aux_.surface.assign(N, Vec<D>::Zero());  // not saved: each flow evaluation computes it before the rates
+  aux_.lambda_warm.resize(N);  // not saved: a function of e, as T, phi and lambda are
+  update_thermal_fields();
   mark_walls_fixed();
   search_.build(st.neighbour_reference);  // the same candidate lists, so the same pair order
   refresh_pairs();

@@ -35,17 +35,22 @@ template <int D, class Interface> struct HeatConduction {
   static double geometry(double Vi, double Vj, double h, const Pair<D>& q) {
     return -Vi * Vj * q.xij.dot(q.gradW) * softened_inverse_r2(q, h);
   }
-  static double conductance(const Particles<D>& P, const std::vector<double>& l, const Pair<D>& q) {
-    return P.T_held[q.j]   ? Interface::held(l[q.i], l[q.j])
-           : P.T_held[q.i] ? Interface::held(l[q.j], l[q.i])
-                           : Interface::conductance(l[q.i], l[q.j]);
+  // Each side's conductivity is the one it turns to the other: toward colder or toward warmer (the
+  // two differ only in the mushy range; see MushyConductivity). At equal temperatures the flux is zero
+  // whichever is taken, so it stays continuous in T; the index breaks the tie so that the pair reads
+  // the same from both ends (the implicit matrix stays symmetric, the heat exchanged antisymmetric).
+  static double conductance(const Particles<D>& P, const std::vector<double>& cold, const std::vector<double>& warm,
+                            const Pair<D>& q) {
+    const bool i_warmer = P.T[q.j] < P.T[q.i] || (P.T[q.j] == P.T[q.i] && q.j < q.i);
+    const double li = i_warmer ? cold[q.i] : warm[q.i], lj = i_warmer ? warm[q.j] : cold[q.j];
+    return P.T_held[q.j] ? Interface::held(li, lj) : P.T_held[q.i] ? Interface::held(lj, li) : Interface::conductance(li, lj);
   }
   // G_ij (T_j - T_i) into s.heat, which the sweep divides by m_i once; V from 1/rho and the softened
   // 1/r^2 the viscous terms share, so a pair costs one division here (the harmonic mean).
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& P = c.P;
     const double G = geometry(c.V(q.i), c.V(q.j), c.k.h, q);
-    s.heat += G * conductance(P, c.aux.lambda, q) * (P.T[q.j] - P.T[q.i]);
+    s.heat += G * conductance(P, c.aux.lambda, c.aux.lambda_warm, q) * (P.T[q.j] - P.T[q.i]);
   }
 };
 

@@ -7,6 +7,7 @@ module;
 export module rime.thermal:implicit;
 import rime.fluid;
 import :conduction;
+import :phase;
 
 export namespace rime {
 
@@ -41,10 +42,11 @@ struct ImplicitPattern {
 //   (m_i C_i + dt sum_j G_ij) T_i - dt sum_j G_ij T_j = m_i C_i T_i^k - m_i (e_i^k - e_i^n)
 // by conjugate gradients (Eigen, row-major, Lower|Upper so the product runs in parallel), then
 // e_i^{k+1} = e_i^k + C_i (T_i - T_i^k). Held particles keep their temperature. Conductivities follow
-// the liquid fraction of each iterate. On return P.e, P.T, P.phi and lambda hold the last iterate.
+// the liquid fraction of each iterate. On return P.e, P.T, P.phi and both conductivities hold the last iterate.
 template <int D, class Interface>
 ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pairs, const std::vector<Material>& materials,
                                       double lambda_ice, double h, double dt, std::span<const double> e_old,
-                                      std::vector<double>& lambda, const ImplicitHeatOptions& options, ImplicitPattern& pattern);
+                                      std::vector<double>& lambda, std::vector<double>& lambda_warm, MushyConductivity mushy,
+                                      const ImplicitHeatOptions& options, ImplicitPattern& pattern);
 
 }  // namespace rime

@@ -21,18 +21,30 @@ struct IceConductivityCorrection {
   }
 };
 
+// The conductivity of a particle in the mushy range, 0 < phi < 1. `mixture`: one value on every side,
+// lambda_s + phi (lambda_l - lambda_s), as if ice and water were mixed through it. `front_side`: the
+// freezing front runs through the particle with its ice on the cold side, so toward colder neighbours
+// it conducts as ice and toward warmer ones as water. The mixture puts water's resistance in the ice's
+// path: the one-phase Stefan front then lags by 0.46 spacings, the icing time of a lamella a few
+// spacings thick goes up by as much (test `the freezing front conducts through its own ice`).
+enum class MushyConductivity { front_side, mixture };
+
 // eq. 29-30: temperature and liquid fraction from the enthalpy of every particle whose temperature
-// is not held; conductivity from the liquid fraction. Returns nothing: fields are updated in place.
+// is not held; conductivity from the liquid fraction, `lambda` toward colder neighbours and
+// `lambda_warm` toward warmer ones. Returns nothing: fields are updated in place.
 template <int D>
-void update_thermodynamic_state(Particles<D>& P, const std::vector<Material>& materials,
-                                std::vector<double>& lambda, double lambda_ice) {
+void update_thermodynamic_state(Particles<D>& P, const std::vector<Material>& materials, std::vector<double>& lambda,
+                                std::vector<double>& lambda_warm, double lambda_ice, MushyConductivity mushy) {
 #pragma omp parallel for schedule(static) if (P.size() >= light_loop_threads_from)
   for (std::size_t i = 0; i < P.size(); ++i) {
     const Material& mat = materials[P.material[i]];
     if (!P.T_held[i]) P.T[i] = mat.curve.temperature(P.e[i]);
     P.phi[i] = mat.curve.L > 0.0 ? mat.curve.liquid_fraction(P.e[i]) : 0.0;
     const double solid = mat.curve.L > 0.0 ? lambda_ice : mat.lambda_s;
-    lambda[i] = solid + P.phi[i] * (mat.lambda_l - solid);
+    const double mixed = solid + P.phi[i] * (mat.lambda_l - solid);
+    const bool sided = mushy == MushyConductivity::front_side && P.phi[i] > 0.0 && P.phi[i] < 1.0;
+    lambda[i] = sided ? solid : mixed;
+    lambda_warm[i] = sided ? mat.lambda_l : mixed;
   }
 }
 

@@ -76,9 +76,10 @@ std::vector<Verification> run_verification(const std::string& name, double scale
   if (name == "stefan1" || name == "stefan2") {
     const bool one = name == "stefan1";
     StefanParams p{.T_wall = -20.0, .T_initial = one ? 0.0 : 20.0, .cells = cells(one ? 60 : 80)};
-    StefanParams fast = p;
-    fast.scheme = HeatScheme::implicit;
-    return {verify_stefan(p), verify_stefan(fast)};
+    StefanParams fast = p, mixture = p;
+    fast.scheme = mixture.scheme = HeatScheme::implicit;
+    mixture.mushy = MushyConductivity::mixture;
+    return {verify_stefan(p), verify_stefan(fast), verify_stefan(mixture)};
   }
   if (name == "energy") {
     auto all = verify_energy(cells(16));

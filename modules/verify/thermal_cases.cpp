@@ -110,6 +110,7 @@ Verification verify_stefan(const StefanParams& p) {
   const double dx = 1e-4, s_end = 0.5 * p.cells * dx;  // the front crosses half the column
   const double t_end = std::pow(s_end / (2.0 * lambda), 2) / alpha_s;
   Case<2> c = strip(dx, p.cells * dx, T_start, 4 * dx, 0, p.T_wall, Thermal::held);
+  c.model.mushy_conductivity = p.mushy;
   // the front of an enthalpy method: the frozen thickness, sum over a column of (1 - phi) dx
   double worst = 0.0;
   int samples = 0;
@@ -122,9 +123,13 @@ Verification verify_stefan(const StefanParams& p) {
     worst = std::max(worst, std::abs(front - exact) / exact);
     ++samples;
   }
-  return {std::string(one_phase ? "stefan1" : "stefan2") + suffix(p.scheme), "freezing-front position, worst relative error", worst, 0.0, worst, 0.03,
+  const bool mixture = p.mushy == MushyConductivity::mixture;
+  return {std::string(one_phase ? "stefan1" : "stefan2") + suffix(p.scheme) + (mixture ? "-mixture" : ""),
+          "freezing-front position, worst relative error", worst, 0.0, worst, 0.03,
           "wall " + fmt_num(p.T_wall) + " C, liquid " + fmt_num(T_start) + " C, lambda = " + fmt_num(lambda) + ", " +
-              std::to_string(p.cells) + " layers of 1e-4 m, " + std::to_string(samples) + " samples to t = " + fmt_num(t_end) + " s"};
+              std::to_string(p.cells) + " layers of 1e-4 m, " + std::to_string(samples) + " samples to t = " + fmt_num(t_end) + " s" +
+              (mixture ? "; a freezing particle's conductivity mixed on every side (reported, not judged)" : ""),
+          !mixture};
 }
 
 std::vector<Verification> verify_energy(int cells, HeatScheme scheme) {

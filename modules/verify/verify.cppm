@@ -130,6 +130,7 @@ Verification verify_slab(const SlabParams& = {});
 struct StefanParams {
   double T_wall = -20.0; double T_initial = 0.0; int cells = 40; double t_end = 2.0;
   HeatScheme scheme = HeatScheme::explicit_midpoint;
+  MushyConductivity mushy = MushyConductivity::front_side;  // mixture: reported, not judged
 };
 Verification verify_stefan(const StefanParams& = {});
 

@@ -54,3 +54,54 @@ TEST_CASE("the repulsive force shape of eq. 27 is continuous and vanishes at eta
   CHECK(repulsion_shape(0.0) == 0.0);
   CHECK_THAT(repulsion_shape(0.5), WithinAbs(2.0 / 3.0, 1e-15));
 }
+
+TEST_CASE("a freezing particle conducts as ice toward colder neighbours and as water toward warmer ones", "[thermal][phase]") {
+  const auto w = water();
+  Particles<2> P;
+  const double e_mushy = w.curve.enthalpy(0.5 * (w.curve.T_s + w.curve.T_l));  // phi = 1/2
+  P.add(Kind::fluid, Vec<2>(0.0, 0.0), Vec<2>::Zero(), 1e-5, 1e-5, 1000.0, e_mushy, 0, false);
+  P.add(Kind::ice, Vec<2>(0.0, -1e-4), Vec<2>::Zero(), 1e-5, 1e-5, 1000.0, w.curve.enthalpy(-10.0), 0, false);
+  P.add(Kind::fluid, Vec<2>(0.0, 1e-4), Vec<2>::Zero(), 1e-5, 1e-5, 1000.0, w.curve.enthalpy(10.0), 0, false);
+  std::vector<double> cold(3), warm(3);
+  const Pair<2> down{0, 1, 1e-4, 0.0, Vec<2>(0.0, 1e-4), Vec<2>::Zero(), Vec<2>::Zero()};
+  const Pair<2> up{0, 2, 1e-4, 0.0, Vec<2>(0.0, -1e-4), Vec<2>::Zero(), Vec<2>::Zero()};
+  using Conduction = HeatConduction<2, HarmonicInterface>;
+
+  update_thermodynamic_state(P, {w}, cold, warm, w.lambda_s, MushyConductivity::front_side);
+  REQUIRE_THAT(P.phi[0], WithinAbs(0.5, 1e-12));
+  CHECK(cold[0] == w.lambda_s);
+  CHECK(warm[0] == w.lambda_l);
+  CHECK(cold[1] == warm[1]);  // a pure phase has one conductivity
+  // toward the ice below, ice against ice; toward the water above, water against water
+  CHECK_THAT(Conduction::conductance(P, cold, warm, down), WithinRel(2.0 * w.lambda_s, 1e-12));
+  CHECK_THAT(Conduction::conductance(P, cold, warm, up), WithinRel(2.0 * w.lambda_l, 1e-12));
+  // the pair's conductance is the same read from either end, so the heat that leaves one enters the other
+  const Pair<2> from_ice{1, 0, 1e-4, 0.0, Vec<2>(0.0, -1e-4), Vec<2>::Zero(), Vec<2>::Zero()};
+  CHECK(Conduction::conductance(P, cold, warm, from_ice) == Conduction::conductance(P, cold, warm, down));
+
+  // at equal temperatures too, where neither end is colder: an aluminium particle at the freezing one's
+  const auto al = aluminium();
+  P.add(Kind::wall, Vec<2>(1e-4, 0.0), Vec<2>::Zero(), 1e-5, 1e-5, 2700.0, al.curve.enthalpy(P.T[0]), 1, false);
+  cold.resize(4); warm.resize(4);
+  update_thermodynamic_state(P, {w, al}, cold, warm, w.lambda_s, MushyConductivity::front_side);
+  P.T[3] = P.T[0];  // exactly (e(T) and T(e) agree to round-off)
+  const Pair<2> to_wall{0, 3, 1e-4, 0.0, Vec<2>(-1e-4, 0.0), Vec<2>::Zero(), Vec<2>::Zero()};
+  const Pair<2> from_wall{3, 0, 1e-4, 0.0, Vec<2>(1e-4, 0.0), Vec<2>::Zero(), Vec<2>::Zero()};
+  CHECK(Conduction::conductance(P, cold, warm, to_wall) == Conduction::conductance(P, cold, warm, from_wall));
+
+  update_thermodynamic_state(P, {w, al}, cold, warm, w.lambda_s, MushyConductivity::mixture);
+  const double mixed = 0.5 * (w.lambda_s + w.lambda_l);
+  CHECK_THAT(cold[0], WithinRel(mixed, 1e-12));
+  CHECK(warm[0] == cold[0]);
+}
+
+TEST_CASE("the freezing front conducts through its own ice", "[thermal][verification]") {
+  // The one-phase Stefan front at 15 layers: with the mixed conductivity it lags by about half a
+  // spacing (5 %), with the front-side conductivity it is within 1 %.
+  StefanParams p{.T_wall = -20.0, .T_initial = 0.0, .cells = 30, .scheme = HeatScheme::implicit};
+  const double front_side = verify_stefan(p).error;
+  p.mushy = MushyConductivity::mixture;
+  const double mixture = verify_stefan(p).error;
+  CHECK(front_side < 0.01);
+  CHECK(mixture > 0.04);
+}
