@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // rime.thermal:phase: the phase criterion and the conductivity of frozen particles (eq. 29-33).
 module;
+#include <algorithm>
 #include <cmath>
 #include <vector>
 export module rime.thermal:phase;
@@ -24,9 +25,12 @@ struct IceConductivityCorrection {
 // The conductivity of a particle in the mushy range, 0 < phi < 1. `mixture`: one value on every side,
 // lambda_s + phi (lambda_l - lambda_s), as if ice and water were mixed through it. `front_side`: the
 // freezing front runs through the particle with its ice on the cold side, so toward colder neighbours
-// it conducts as ice and toward warmer ones as water. The mixture puts water's resistance in the ice's
-// path: the one-phase Stefan front then lags by 0.46 spacings, the icing time of a lamella a few
-// spacings thick goes up by as much (test `the freezing front conducts through its own ice`).
+// it conducts as ice once a quarter of it has frozen and toward warmer ones as water while a quarter
+// is liquid, each side going linearly to the pure phase's value over that first quarter (continuous
+// in phi: with a step at phi = 0 and 1 the implicit iteration cycled on a two-phase front, and over
+// half the particle the one-phase front lagged by 0.2 spacings). The mixture puts water's
+// resistance in the ice's path: the one-phase Stefan front then lags by 0.46 spacings, and a lamella a
+// few spacings thick freezes 10-20 % slower (test `the freezing front conducts through its own ice`).
 enum class MushyConductivity { front_side, mixture };
 
 // eq. 29-30: temperature and liquid fraction from the enthalpy of every particle whose temperature
@@ -41,10 +45,13 @@ void update_thermodynamic_state(Particles<D>& P, const std::vector<Material>& ma
     if (!P.T_held[i]) P.T[i] = mat.curve.temperature(P.e[i]);
     P.phi[i] = mat.curve.L > 0.0 ? mat.curve.liquid_fraction(P.e[i]) : 0.0;
     const double solid = mat.curve.L > 0.0 ? lambda_ice : mat.lambda_s;
-    const double mixed = solid + P.phi[i] * (mat.lambda_l - solid);
-    const bool sided = mushy == MushyConductivity::front_side && P.phi[i] > 0.0 && P.phi[i] < 1.0;
-    lambda[i] = sided ? solid : mixed;
-    lambda_warm[i] = sided ? mat.lambda_l : mixed;
+    const double phi = P.phi[i];
+    if (mushy == MushyConductivity::mixture) {
+      lambda[i] = lambda_warm[i] = solid + phi * (mat.lambda_l - solid);
+    } else {  // the cold side all ice once a quarter has frozen, the warm side water while a quarter is liquid
+      lambda[i] = mat.lambda_l + (solid - mat.lambda_l) * std::min(1.0, 4.0 * (1.0 - phi));
+      lambda_warm[i] = solid + (mat.lambda_l - solid) * std::min(1.0, 4.0 * phi);
+    }
   }
 }
 

@@ -69,8 +69,19 @@ TEST_CASE("a freezing particle conducts as ice toward colder neighbours and as w
 
   update_thermodynamic_state(P, {w}, cold, warm, w.lambda_s, MushyConductivity::front_side);
   REQUIRE_THAT(P.phi[0], WithinAbs(0.5, 1e-12));
-  CHECK(cold[0] == w.lambda_s);
-  CHECK(warm[0] == w.lambda_l);
+  CHECK_THAT(cold[0], WithinRel(w.lambda_s, 1e-12));
+  CHECK_THAT(warm[0], WithinRel(w.lambda_l, 1e-12));
+  // continuous in phi: halfway between the pure phase's value and the other at phi = 7/8 and 1/8
+  P.e[0] = w.curve.enthalpy(w.curve.T_s + 0.875 * (w.curve.T_l - w.curve.T_s));
+  update_thermodynamic_state(P, {w}, cold, warm, w.lambda_s, MushyConductivity::front_side);
+  CHECK_THAT(cold[0], WithinRel(0.5 * (w.lambda_s + w.lambda_l), 1e-9));
+  CHECK_THAT(warm[0], WithinRel(w.lambda_l, 1e-12));
+  P.e[0] = w.curve.enthalpy(w.curve.T_s + 0.125 * (w.curve.T_l - w.curve.T_s));
+  update_thermodynamic_state(P, {w}, cold, warm, w.lambda_s, MushyConductivity::front_side);
+  CHECK_THAT(cold[0], WithinRel(w.lambda_s, 1e-12));
+  CHECK_THAT(warm[0], WithinRel(0.5 * (w.lambda_s + w.lambda_l), 1e-9));
+  P.e[0] = e_mushy;
+  update_thermodynamic_state(P, {w}, cold, warm, w.lambda_s, MushyConductivity::front_side);
   CHECK(cold[1] == warm[1]);  // a pure phase has one conductivity
   // toward the ice below, ice against ice; toward the water above, water against water
   CHECK_THAT(Conduction::conductance(P, cold, warm, down), WithinRel(2.0 * w.lambda_s, 1e-12));
