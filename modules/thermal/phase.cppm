@@ -30,7 +30,7 @@ struct IceConductivityCorrection {
 // in phi: with a step at phi = 0 and 1 the implicit iteration cycled on a two-phase front, and over
 // half the particle the one-phase front lagged by 0.2 spacings). The mixture puts water's
 // resistance in the ice's path: the one-phase Stefan front then lags by 0.46 spacings, and a lamella a
-// few spacings thick freezes 10-20 % slower (test `the freezing front conducts through its own ice`).
+// few spacings thick freezes 8-21 % slower (test `the freezing front conducts through its own ice`).
 enum class MushyConductivity { front_side, mixture };
 
 // eq. 29-30: temperature and liquid fraction from the enthalpy of every particle whose temperature
