@@ -10,7 +10,7 @@ namespace rime {
 
 std::vector<std::string> verification_names() {
   return {"hydrostatic", "laplace", "oscillation", "contact-angle", "contact-line-force", "film-at-rest", "momentum", "dambreak",
-          "no-penetration", "early-spreading", "time-order", "contact-temperature", "slab", "stefan1", "stefan2", "energy",
+          "no-penetration", "early-spreading", "time-order", "contact-temperature", "slab", "stefan1", "stefan2", "stefan-front", "energy",
           "latent-plateau", "heat-schemes"};
 }
 
@@ -81,6 +81,10 @@ std::vector<Verification> run_verification(const std::string& name, double scale
     mixture.mushy = MushyConductivity::mixture;
     return {verify_stefan(p), verify_stefan(fast), verify_stefan(mixture)};
   }
+  // the front's lag at the layers of a Hu lamella at R/dx = 20, 40 and 80 (set in spacings: no scale)
+  if (name == "stefan-front")
+    return {verify_stefan_front({.front_layers = 7.0}), verify_stefan_front({.front_layers = 14.0}), verify_stefan_front({.front_layers = 28.0}),
+            verify_stefan_front({.front_layers = 14.0, .v0 = 0.0})};
   if (name == "energy") {
     auto all = verify_energy(cells(16));
     for (auto& v : verify_energy(cells(16), HeatScheme::implicit)) all.push_back(v);

@@ -132,6 +132,39 @@ Verification verify_stefan(const StefanParams& p) {
           !mixture};
 }
 
+Verification verify_stefan_front(const StefanFrontParams& p) {
+  require(p.front_layers >= 2.0 && p.front_layers <= 400.0, "Stefan front's layers", p.front_layers, "[2, 400]");
+  require(p.T_initial > 0.5, "Stefan liquid temperature", p.T_initial, "> 0.5 C (above the mushy range)");
+  require(p.T_wall < -0.5, "Stefan wall temperature", p.T_wall, "< -0.5 C (below the mushy range)");
+  const Material w = water(), wall = aluminium();
+  IceConductivityCorrection ice;
+  ice.enabled = p.v0 > 0.0;
+  const double k_s = ice.lambda_ice(wall.lambda_s, w.lambda_s, p.v0);
+  const NeumannProblem neumann{k_s, w.curve.c_s, w.rho, w.lambda_l, w.curve.c_l, w.rho, w.curve.L, 0.0, p.T_wall, p.T_initial};
+  const double s_end = 0.23e-3;  // half a Hu lamella (about 0.46 mm thick at 2 m/s)
+  const double dx = s_end / p.front_layers, t_end = std::pow(s_end / (2.0 * neumann.lambda()), 2) / neumann.alpha_s();
+  // liquid to six of its diffusion lengths above the final front: the column is semi-infinite for it
+  const int cells = static_cast<int>(std::ceil((s_end + 6.0 * std::sqrt(neumann.alpha_l() * t_end)) / dx)) + 2;
+  Case<2> c = strip(dx, cells * dx, p.T_initial, 4 * dx, 1, p.T_wall, Thermal::held);
+  c.model.ice = ice;
+  c.reference.impact_speed = p.v0;
+  double front = 0.0;
+  for (const auto& s : simulate(c, heat_run(t_end, 1, p.scheme))) {
+    front = 0.0;
+    for (double f : layer_means(s, dx, 0.0, cells, s.phi)) front += (1.0 - f) * dx;
+  }
+  const double exact = neumann.front(t_end);
+  const double peclet = 2.0 * neumann.lambda() * std::sqrt(neumann.alpha_s() / t_end) * dx / neumann.alpha_l();  // v dx / alpha_l
+  const bool judged = p.front_layers >= 28.0 && ice.enabled;
+  const std::string ice_text = fmt_num(k_s) + " W/(m K)" + (ice.enabled ? " (eq. 31-33 at " + fmt_num(p.v0) + " m/s)" : "");
+  return {"stefan-front-" + fmt_num(p.front_layers) + (ice.enabled ? "" : "-physical-ice") + suffix(p.scheme),
+          "freezing-front position, relative error at the end", front, exact, std::abs(front - exact) / exact, 0.03,
+          "ice " + ice_text + ", liquid " + fmt_num(p.T_initial) + " C, wall " + fmt_num(p.T_wall) + " C, front at " +
+              fmt_num(p.front_layers) + " layers, lag " + fmt_num((exact - front) / dx) + " spacings, front Peclet v dx / alpha_l = " +
+              fmt_num(peclet) + " at the end" + (judged ? "" : " (reported, not judged)"),
+          judged};
+}
+
 std::vector<Verification> verify_energy(int cells, HeatScheme scheme) {
   const double dx = 1e-4;
   // (a) insulated: a warm block on a cold ice block, nothing held, freezing at the contact

@@ -134,6 +134,17 @@ struct StefanParams {
 };
 Verification verify_stefan(const StefanParams& = {});
 
+// Thermal 4b. The two-phase Stefan front of the paper's studies: ice of eq. 31-33's conductivity (v_0 on an
+// aluminium wall held at T_wall, 7.65 W/(m K) at 2 m/s), liquid at T_initial, the front's end position
+// `front_layers` spacings from the wall, against Neumann's. The enthalpy method's front lags by a part
+// of a spacing that grows with the front's Peclet number v dx / alpha_l (the liquid's thermal layer
+// ahead of the front, alpha_l / v, is thinner than a spacing), so this error is first order in dx.
+struct StefanFrontParams {
+  double front_layers = 28.0; double v0 = 2.0; double T_wall = -25.0; double T_initial = 20.0;
+  HeatScheme scheme = HeatScheme::implicit;
+};
+Verification verify_stefan_front(const StefanFrontParams& = {});
+
 // Thermal 5. Energy: conserved to round-off in an insulated box with phase change; with an
 // isothermal wall the energy change equals the heat that crossed it.
 std::vector<Verification> verify_energy(int cells = 16, HeatScheme scheme = HeatScheme::explicit_midpoint);
