@@ -39,15 +39,21 @@ template <int D, class Interface> struct HeatConduction {
   // two differ only in the mushy range; see MushyConductivity). At equal temperatures the flux is zero
   // whichever is taken, so it stays continuous in T; the index breaks the tie so that the pair reads
   // the same from both ends (the implicit matrix stays symmetric, the heat exchanged antisymmetric).
-  static double conductance(const Particles<D>& P, const std::vector<double>& cold, const std::vector<double>& warm,
-                            const Pair<D>& q) {
-    const bool i_warmer = P.T[q.j] < P.T[q.i] || (P.T[q.j] == P.T[q.i] && q.j < q.i);
-    const double li = i_warmer ? cold[q.i] : warm[q.i], lj = i_warmer ? warm[q.j] : cold[q.j];
+  __attribute__((always_inline)) static double conductance(const Particles<D>& P, const std::vector<double>& cold,
+                                                           const std::vector<double>& warm, const Pair<D>& q) {
+    // Without branches: which end is warmer is data-dependent and unpredictable in a moving liquid, so
+    // the sides are chosen by address (Hu 2 m/s, R/dx = 20: rates sweep 4.38 s, with branches 4.75 s,
+    // and 6.9 s when this and operator() were not inlined; 3.95 s with one conductivity a particle).
+    const double Ti = P.T[q.i], Tj = P.T[q.j];
+    const bool i_warmer = (Tj < Ti) | ((Tj == Ti) & (q.j < q.i));
+    const double* side_i = i_warmer ? cold.data() : warm.data();
+    const double* side_j = i_warmer ? warm.data() : cold.data();
+    const double li = side_i[q.i], lj = side_j[q.j];
     return P.T_held[q.j] ? Interface::held(li, lj) : P.T_held[q.i] ? Interface::held(lj, li) : Interface::conductance(li, lj);
   }
   // G_ij (T_j - T_i) into s.heat, which the sweep divides by m_i once; V from 1/rho and the softened
   // 1/r^2 the viscous terms share, so a pair costs one division here (the harmonic mean).
-  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+  __attribute__((always_inline)) void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& P = c.P;
     const double G = geometry(c.V(q.i), c.V(q.j), c.k.h, q);
     s.heat += G * conductance(P, c.aux.lambda, c.aux.lambda_warm, q) * (P.T[q.j] - P.T[q.i]);
