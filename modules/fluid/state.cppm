@@ -25,6 +25,20 @@ template <int D> struct FluidConstants {
   Vec<D> g;       // gravity, m/s^2
 };
 
+// Thermal conductivity of each particle, W/(m K), on its two sides: toward colder and toward warmer
+// neighbours (they differ only while it freezes or melts, MushyConductivity: its ice then lies on the
+// cold side, its liquid on the warm side); and Kirchhoff's potential Phi(T) = int lambda dT, W/m, through
+// which two particles of one material conduct where `kirchhoff` is set.
+struct Conductivity {
+  std::vector<double> cold, warm, potential;
+  bool kirchhoff = false;
+  std::size_t size() const { return cold.size(); }
+  void resize(std::size_t N) { cold.resize(N, 0.0); warm.resize(N, 0.0); potential.resize(N, 0.0); }
+  void permute(const std::vector<std::uint32_t>& order) {
+    rime::permute(cold, order); rime::permute(warm, order); rime::permute(potential, order);
+  }
+};
+
 // Fields computed by the sweeps of one force evaluation.
 template <int D> struct AuxFields {
   std::vector<Mat<D>> L;        // kernel correction matrix (eq. 11)
@@ -32,10 +46,7 @@ template <int D> struct AuxFields {
   std::vector<double> cbar;     // smoothed colour (eq. 19)
   std::vector<Vec<D>> n;        // colour gradient (eq. 20)
   std::vector<Vec<D>> nhat;     // unit normal, zero where |n| <= 0.01/h (eq. 21)
-  // Thermal conductivity, W/(m K), on a particle's two sides: toward colder neighbours and toward
-  // warmer ones. They differ only while it freezes or melts (MushyConductivity): its ice then lies on
-  // the cold side, its liquid on the warm side.
-  std::vector<double> lambda, lambda_warm;
+  Conductivity lambda;
   std::vector<Vec<D>> wall_normal;  // unit normal of a nearby wall (pointing out of it), zero far from walls
   std::vector<Vec<D>> surface;  // surface-tension acceleration (eq. 23), m/s^2; zero off the surface band
   // Antuono's delta-SPH only (empty otherwise), recomputed by each evaluation, so neither resized nor
@@ -45,11 +56,11 @@ template <int D> struct AuxFields {
   void resize(std::size_t N) {
     L.resize(N, Mat<D>::Identity()); c.resize(N, 1.0); cbar.resize(N, 0.0); wall_normal.resize(N, Vec<D>::Zero());
     surface.resize(N, Vec<D>::Zero());
-    n.resize(N, Vec<D>::Zero()); nhat.resize(N, Vec<D>::Zero()); lambda.resize(N, 0.0); lambda_warm.resize(N, 0.0);
+    n.resize(N, Vec<D>::Zero()); nhat.resize(N, Vec<D>::Zero()); lambda.resize(N);
   }
   void permute(const std::vector<std::uint32_t>& order) {
     rime::permute(L, order); rime::permute(c, order); rime::permute(cbar, order); rime::permute(n, order);
-    rime::permute(nhat, order); rime::permute(lambda, order); rime::permute(lambda_warm, order); rime::permute(wall_normal, order);
+    rime::permute(nhat, order); lambda.permute(order); rime::permute(wall_normal, order);
     rime::permute(surface, order);
   }
 };

@@ -59,7 +59,7 @@ struct ModelOptions {
   double min_correction_eigenvalue = 0.2;
   double normal_threshold = 0.05;    // eq. 21's epsilon in |n| > epsilon/h (paper: 0.01; see ColourGradient)
   InterfaceConductance interface = InterfaceConductance::harmonic;
-  MushyConductivity mushy_conductivity = MushyConductivity::front_side;  // decided by the Stefan tests
+  MushyConductivity mushy_conductivity = MushyConductivity::kirchhoff;  // decided by the Stefan tests
   WettingModel wetting = WettingModel::contact_angle_normal;
   SurfaceForce surface_force = SurfaceForce::shepard;  // decided by the contact-angle test (README)
   // ContactAngleNormal's blend: no turn where the normal's lateral part |t| is below turn_start, the

@@ -108,7 +108,7 @@ private:
     if (S_.options.heat) update_thermal_fields();
   }
   void update_thermal_fields() {
-    update_thermodynamic_state(P_, S_.materials, aux_.lambda, aux_.lambda_warm, lambda_ice_, S_.options.mushy_conductivity);
+    update_thermodynamic_state(P_, S_.materials, aux_.lambda, lambda_ice_, S_.options.mushy_conductivity);
   }
   TimeStepBounds stable_bounds(bool flow) const;
   void reorder_by_cell();
@@ -195,7 +195,7 @@ Solver<D>::Solver(SolverSetup<D> setup, const SolverState<D>& st)
           "saved solver state: particles", N, "equal to the saved state's");
   for (auto m : P_.material) require(m < S_.materials.size(), "particle material index", m, "< number of materials");
   aux_.surface.assign(N, Vec<D>::Zero());  // not saved: each flow evaluation computes it before the rates
-  aux_.lambda_warm.resize(N);  // not saved: a function of e, as T, phi and lambda are
+  aux_.lambda.resize(N);  // the warm side and the potential are not saved: functions of e, as T, phi and the cold side are
   update_thermal_fields();
   mark_walls_fixed();
   search_.build(st.neighbour_reference);  // the same candidate lists, so the same pair order

@@ -39,15 +39,25 @@ template <int D, class Interface> struct HeatConduction {
   // two differ only in the mushy range; see MushyConductivity). At equal temperatures the flux is zero
   // whichever is taken, so it stays continuous in T; the index breaks the tie so that the pair reads
   // the same from both ends (the implicit matrix stays symmetric, the heat exchanged antisymmetric).
-  __attribute__((always_inline)) static double conductance(const Particles<D>& P, const std::vector<double>& cold,
-                                                           const std::vector<double>& warm, const Pair<D>& q) {
+  // Under Kirchhoff two particles of one material whose temperatures evolve conduct by the secant of
+  // the potential, 2 (Phi_j - Phi_i) / (T_j - T_i): 2 lambda within one phase, as the harmonic form has it.
+  __attribute__((always_inline)) static double conductance(const Particles<D>& P, const Conductivity& l, const Pair<D>& q) {
+    const double Ti = P.T[q.i], Tj = P.T[q.j];
+    const bool held = P.T_held[q.i] | P.T_held[q.j];
+    if (l.kirchhoff && P.material[q.i] == P.material[q.j] && !held) {
+      const double phi = P.phi[q.i];
+      if (phi == P.phi[q.j] && (phi == 0.0 || phi == 1.0)) return l.cold[q.i] + l.cold[q.j];  // one phase
+      const double dT = Tj - Ti;
+      // below 1 nK the secant loses its digits; the flux is nil there either way
+      if (std::abs(dT) > 1e-9) return 2.0 * (l.potential[q.j] - l.potential[q.i]) / dT;
+      return 0.5 * (l.cold[q.i] + l.warm[q.i] + l.cold[q.j] + l.warm[q.j]);
+    }
     // Without branches: which end is warmer is data-dependent and unpredictable in a moving liquid, so
     // the sides are chosen by address (Hu 2 m/s, R/dx = 20: rates sweep 4.38 s, with branches 4.75 s,
     // and 6.9 s when this and operator() were not inlined; 3.95 s with one conductivity a particle).
-    const double Ti = P.T[q.i], Tj = P.T[q.j];
     const bool i_warmer = (Tj < Ti) | ((Tj == Ti) & (q.j < q.i));
-    const double* side_i = i_warmer ? cold.data() : warm.data();
-    const double* side_j = i_warmer ? warm.data() : cold.data();
+    const double* side_i = i_warmer ? l.cold.data() : l.warm.data();
+    const double* side_j = i_warmer ? l.warm.data() : l.cold.data();
     const double li = side_i[q.i], lj = side_j[q.j];
     return P.T_held[q.j] ? Interface::held(li, lj) : P.T_held[q.i] ? Interface::held(lj, li) : Interface::conductance(li, lj);
   }
@@ -56,7 +66,7 @@ template <int D, class Interface> struct HeatConduction {
   __attribute__((always_inline)) void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const auto& P = c.P;
     const double G = geometry(c.V(q.i), c.V(q.j), c.k.h, q);
-    s.heat += G * conductance(P, c.aux.lambda, c.aux.lambda_warm, q) * (P.T[q.j] - P.T[q.i]);
+    s.heat += G * conductance(P, c.aux.lambda, q) * (P.T[q.j] - P.T[q.i]);
   }
 };
 

@@ -45,7 +45,7 @@ template <int D, class Interface> void build_pattern(const Particles<D>& P, cons
 template <int D, class Interface>
 ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pl, const std::vector<Material>& materials,
                                       double lambda_ice, double h, double dt, std::span<const double> e_old,
-                                      std::vector<double>& lambda, std::vector<double>& lambda_warm, MushyConductivity mushy,
+                                      Conductivity& lambda, MushyConductivity mushy,
                                       const ImplicitHeatOptions& o, ImplicitPattern& pattern) {
   using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
   const std::size_t n = P.size();
@@ -62,7 +62,7 @@ ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pl, co
   cg.setTolerance(1e-10);
   ImplicitSolve report;
   for (report.iterations = 1; report.iterations <= o.max_iterations; ++report.iterations) {
-    update_thermodynamic_state(P, materials, lambda, lambda_warm, lambda_ice, mushy);
+    update_thermodynamic_state(P, materials, lambda, lambda_ice, mushy);
 #pragma omp parallel for schedule(static, 64)
     for (std::size_t i = 0; i < n; ++i) {
       const int row = outer[i];
@@ -80,7 +80,7 @@ ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pl, co
       for (auto p = pl.start[i]; p < pl.start[i] + pl.count[i]; ++p, ++k) {
         const std::size_t j = pl.j(i, p);
         const Pair<D> q{i, j, 0.0, 0.0, Vec<D>::Zero(), Vec<D>::Zero(), Vec<D>::Zero()};  // conductance reads i, j only
-        const double G = dt * (geometry[p] * HeatConduction<D, Interface>::conductance(P, lambda, lambda_warm, q));
+        const double G = dt * (geometry[p] * HeatConduction<D, Interface>::conductance(P, lambda, q));
         diagonal += G;
         if (P.T_held[j]) { value[k] = 0.0; rhs += G * P.T[j]; } else value[k] = -G;
       }
@@ -99,14 +99,14 @@ ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pl, co
     if (!std::isfinite(moved)) break;
     if (moved <= o.tolerance) { report.converged = true; break; }
   }
-  update_thermodynamic_state(P, materials, lambda, lambda_warm, lambda_ice, mushy);
+  update_thermodynamic_state(P, materials, lambda, lambda_ice, mushy);
   return report;
 }
 
 #define RIME_INSTANTIATE(D, I)                                                                                     \
   template ImplicitSolve backward_euler_enthalpy<D, I>(Particles<D>&, const PairList<D>&, const std::vector<Material>&, \
                                                        double, double, double, std::span<const double>,            \
-                                                       std::vector<double>&, std::vector<double>&, MushyConductivity, const ImplicitHeatOptions&, ImplicitPattern&);
+                                                       Conductivity&, MushyConductivity, const ImplicitHeatOptions&, ImplicitPattern&);
 RIME_INSTANTIATE(2, HarmonicInterface)
 RIME_INSTANTIATE(2, ArithmeticInterface)
 RIME_INSTANTIATE(3, HarmonicInterface)

@@ -46,7 +46,7 @@ struct ImplicitPattern {
 template <int D, class Interface>
 ImplicitSolve backward_euler_enthalpy(Particles<D>& P, const PairList<D>& pairs, const std::vector<Material>& materials,
                                       double lambda_ice, double h, double dt, std::span<const double> e_old,
-                                      std::vector<double>& lambda, std::vector<double>& lambda_warm, MushyConductivity mushy,
+                                      Conductivity& lambda, MushyConductivity mushy,
                                       const ImplicitHeatOptions& options, ImplicitPattern& pattern);
 
 }  // namespace rime

@@ -76,15 +76,20 @@ std::vector<Verification> run_verification(const std::string& name, double scale
   if (name == "stefan1" || name == "stefan2") {
     const bool one = name == "stefan1";
     StefanParams p{.T_wall = -20.0, .T_initial = one ? 0.0 : 20.0, .cells = cells(one ? 60 : 80)};
-    StefanParams fast = p, mixture = p;
-    fast.scheme = mixture.scheme = HeatScheme::implicit;
+    StefanParams fast = p, front_side = p, mixture = p;
+    fast.scheme = front_side.scheme = mixture.scheme = HeatScheme::implicit;
+    front_side.mushy = MushyConductivity::front_side;
     mixture.mushy = MushyConductivity::mixture;
-    return {verify_stefan(p), verify_stefan(fast), verify_stefan(mixture)};
+    return {verify_stefan(p), verify_stefan(fast), verify_stefan(front_side), verify_stefan(mixture)};
   }
   // the front's lag at the layers of a Hu lamella at R/dx = 20, 40 and 80 (set in spacings: no scale)
-  if (name == "stefan-front")
-    return {verify_stefan_front({.front_layers = 7.0}), verify_stefan_front({.front_layers = 14.0}), verify_stefan_front({.front_layers = 28.0}),
-            verify_stefan_front({.front_layers = 14.0, .v0 = 0.0})};
+  if (name == "stefan-front") {
+    std::vector<Verification> v;
+    for (auto mushy : {MushyConductivity::kirchhoff, MushyConductivity::front_side})
+      for (double layers : {7.0, 14.0, 28.0}) v.push_back(verify_stefan_front({.front_layers = layers, .mushy = mushy}));
+    v.push_back(verify_stefan_front({.front_layers = 14.0, .v0 = 0.0}));
+    return v;
+  }
   if (name == "energy") {
     auto all = verify_energy(cells(16));
     for (auto& v : verify_energy(cells(16), HeatScheme::implicit)) all.push_back(v);

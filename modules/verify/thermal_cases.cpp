@@ -55,6 +55,13 @@ RunOptions heat_run(double t_end, int outputs = 1, HeatScheme scheme = HeatSchem
   return o;
 }
 const char* suffix(HeatScheme s) { return s == HeatScheme::implicit ? "-implicit" : ""; }
+std::string mushy_note(MushyConductivity m) {
+  return m == MushyConductivity::mixture ? "; a freezing particle's conductivity mixed on every side (reported, not judged)"
+                                         : "; the sided conductivity without Kirchhoff's potential (front_side; reported, not judged)";
+}
+const char* suffix(MushyConductivity m) {
+  return m == MushyConductivity::mixture ? "-mixture" : m == MushyConductivity::front_side ? "-front-side" : "";
+}
 }  // namespace
 
 Verification verify_contact_temperature(const ContactTemperatureParams& p) {
@@ -123,13 +130,13 @@ Verification verify_stefan(const StefanParams& p) {
     worst = std::max(worst, std::abs(front - exact) / exact);
     ++samples;
   }
-  const bool mixture = p.mushy == MushyConductivity::mixture;
-  return {std::string(one_phase ? "stefan1" : "stefan2") + suffix(p.scheme) + (mixture ? "-mixture" : ""),
+  const bool judged = p.mushy == MushyConductivity::kirchhoff;
+  return {std::string(one_phase ? "stefan1" : "stefan2") + suffix(p.scheme) + suffix(p.mushy),
           "freezing-front position, worst relative error", worst, 0.0, worst, 0.03,
           "wall " + fmt_num(p.T_wall) + " C, liquid " + fmt_num(T_start) + " C, lambda = " + fmt_num(lambda) + ", " +
               std::to_string(p.cells) + " layers of 1e-4 m, " + std::to_string(samples) + " samples to t = " + fmt_num(t_end) + " s" +
-              (mixture ? "; a freezing particle's conductivity mixed on every side (reported, not judged)" : ""),
-          !mixture};
+              (judged ? "" : mushy_note(p.mushy)),
+          judged};
 }
 
 Verification verify_stefan_front(const StefanFrontParams& p) {
@@ -147,6 +154,7 @@ Verification verify_stefan_front(const StefanFrontParams& p) {
   const int cells = static_cast<int>(std::ceil((s_end + 6.0 * std::sqrt(neumann.alpha_l() * t_end)) / dx)) + 2;
   Case<2> c = strip(dx, cells * dx, p.T_initial, 4 * dx, 1, p.T_wall, Thermal::held);
   c.model.ice = ice;
+  c.model.mushy_conductivity = p.mushy;
   c.reference.impact_speed = p.v0;
   double front = 0.0;
   for (const auto& s : simulate(c, heat_run(t_end, 1, p.scheme))) {
@@ -155,13 +163,14 @@ Verification verify_stefan_front(const StefanFrontParams& p) {
   }
   const double exact = neumann.front(t_end);
   const double peclet = 2.0 * neumann.lambda() * std::sqrt(neumann.alpha_s() / t_end) * dx / neumann.alpha_l();  // v dx / alpha_l
-  const bool judged = p.front_layers >= 28.0 && ice.enabled;
+  const bool judged = p.front_layers >= 28.0 && ice.enabled && p.mushy == MushyConductivity::kirchhoff;
   const std::string ice_text = fmt_num(k_s) + " W/(m K)" + (ice.enabled ? " (eq. 31-33 at " + fmt_num(p.v0) + " m/s)" : "");
-  return {"stefan-front-" + fmt_num(p.front_layers) + (ice.enabled ? "" : "-physical-ice") + suffix(p.scheme),
+  return {"stefan-front-" + fmt_num(p.front_layers) + (ice.enabled ? "" : "-physical-ice") + suffix(p.scheme) + suffix(p.mushy),
           "freezing-front position, relative error at the end", front, exact, std::abs(front - exact) / exact, 0.03,
           "ice " + ice_text + ", liquid " + fmt_num(p.T_initial) + " C, wall " + fmt_num(p.T_wall) + " C, front at " +
               fmt_num(p.front_layers) + " layers, lag " + fmt_num((exact - front) / dx) + " spacings, front Peclet v dx / alpha_l = " +
-              fmt_num(peclet) + " at the end" + (judged ? "" : " (reported, not judged)"),
+              fmt_num(peclet) + " at the end" + (p.mushy == MushyConductivity::kirchhoff ? "" : mushy_note(p.mushy)) +
+              (judged ? "" : " (reported, not judged)"),
           judged};
 }
 

@@ -130,7 +130,7 @@ Verification verify_slab(const SlabParams& = {});
 struct StefanParams {
   double T_wall = -20.0; double T_initial = 0.0; int cells = 40; double t_end = 2.0;
   HeatScheme scheme = HeatScheme::explicit_midpoint;
-  MushyConductivity mushy = MushyConductivity::front_side;  // mixture: reported, not judged
+  MushyConductivity mushy = MushyConductivity::kirchhoff;  // the others: reported, not judged
 };
 Verification verify_stefan(const StefanParams& = {});
 
@@ -142,6 +142,7 @@ Verification verify_stefan(const StefanParams& = {});
 struct StefanFrontParams {
   double front_layers = 28.0; double v0 = 2.0; double T_wall = -25.0; double T_initial = 20.0;
   HeatScheme scheme = HeatScheme::implicit;
+  MushyConductivity mushy = MushyConductivity::kirchhoff;  // the others: reported, not judged
 };
 Verification verify_stefan_front(const StefanFrontParams& = {});
 

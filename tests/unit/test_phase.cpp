@@ -62,57 +62,100 @@ TEST_CASE("a freezing particle conducts as ice toward colder neighbours and as w
   P.add(Kind::fluid, Vec<2>(0.0, 0.0), Vec<2>::Zero(), 1e-5, 1e-5, 1000.0, e_mushy, 0, false);
   P.add(Kind::ice, Vec<2>(0.0, -1e-4), Vec<2>::Zero(), 1e-5, 1e-5, 1000.0, w.curve.enthalpy(-10.0), 0, false);
   P.add(Kind::fluid, Vec<2>(0.0, 1e-4), Vec<2>::Zero(), 1e-5, 1e-5, 1000.0, w.curve.enthalpy(10.0), 0, false);
-  std::vector<double> cold(3), warm(3);
+  Conductivity l;
+  l.resize(3);
+  auto& cold = l.cold;
+  auto& warm = l.warm;
   const Pair<2> down{0, 1, 1e-4, 0.0, Vec<2>(0.0, 1e-4), Vec<2>::Zero(), Vec<2>::Zero()};
   const Pair<2> up{0, 2, 1e-4, 0.0, Vec<2>(0.0, -1e-4), Vec<2>::Zero(), Vec<2>::Zero()};
   using Conduction = HeatConduction<2, HarmonicInterface>;
 
-  update_thermodynamic_state(P, {w}, cold, warm, w.lambda_s, MushyConductivity::front_side);
+  update_thermodynamic_state(P, {w}, l, w.lambda_s, MushyConductivity::front_side);
   REQUIRE_THAT(P.phi[0], WithinAbs(0.5, 1e-12));
   CHECK_THAT(cold[0], WithinRel(w.lambda_s, 1e-12));
   CHECK_THAT(warm[0], WithinRel(w.lambda_l, 1e-12));
   // continuous in phi: halfway between the pure phase's value and the other at phi = 7/8 and 1/8
   P.e[0] = w.curve.enthalpy(w.curve.T_s + 0.875 * (w.curve.T_l - w.curve.T_s));
-  update_thermodynamic_state(P, {w}, cold, warm, w.lambda_s, MushyConductivity::front_side);
+  update_thermodynamic_state(P, {w}, l, w.lambda_s, MushyConductivity::front_side);
   CHECK_THAT(cold[0], WithinRel(0.5 * (w.lambda_s + w.lambda_l), 1e-9));
   CHECK_THAT(warm[0], WithinRel(w.lambda_l, 1e-12));
   P.e[0] = w.curve.enthalpy(w.curve.T_s + 0.125 * (w.curve.T_l - w.curve.T_s));
-  update_thermodynamic_state(P, {w}, cold, warm, w.lambda_s, MushyConductivity::front_side);
+  update_thermodynamic_state(P, {w}, l, w.lambda_s, MushyConductivity::front_side);
   CHECK_THAT(cold[0], WithinRel(w.lambda_s, 1e-12));
   CHECK_THAT(warm[0], WithinRel(0.5 * (w.lambda_s + w.lambda_l), 1e-9));
   P.e[0] = e_mushy;
-  update_thermodynamic_state(P, {w}, cold, warm, w.lambda_s, MushyConductivity::front_side);
+  update_thermodynamic_state(P, {w}, l, w.lambda_s, MushyConductivity::front_side);
   CHECK(cold[1] == warm[1]);  // a pure phase has one conductivity
   // toward the ice below, ice against ice; toward the water above, water against water
-  CHECK_THAT(Conduction::conductance(P, cold, warm, down), WithinRel(2.0 * w.lambda_s, 1e-12));
-  CHECK_THAT(Conduction::conductance(P, cold, warm, up), WithinRel(2.0 * w.lambda_l, 1e-12));
+  CHECK_THAT(Conduction::conductance(P, l, down), WithinRel(2.0 * w.lambda_s, 1e-12));
+  CHECK_THAT(Conduction::conductance(P, l, up), WithinRel(2.0 * w.lambda_l, 1e-12));
   // the pair's conductance is the same read from either end, so the heat that leaves one enters the other
   const Pair<2> from_ice{1, 0, 1e-4, 0.0, Vec<2>(0.0, -1e-4), Vec<2>::Zero(), Vec<2>::Zero()};
-  CHECK(Conduction::conductance(P, cold, warm, from_ice) == Conduction::conductance(P, cold, warm, down));
+  CHECK(Conduction::conductance(P, l, from_ice) == Conduction::conductance(P, l, down));
 
   // at equal temperatures too, where neither end is colder: an aluminium particle at the freezing one's
   const auto al = aluminium();
   P.add(Kind::wall, Vec<2>(1e-4, 0.0), Vec<2>::Zero(), 1e-5, 1e-5, 2700.0, al.curve.enthalpy(P.T[0]), 1, false);
-  cold.resize(4); warm.resize(4);
-  update_thermodynamic_state(P, {w, al}, cold, warm, w.lambda_s, MushyConductivity::front_side);
+  l.resize(4);
+  update_thermodynamic_state(P, {w, al}, l, w.lambda_s, MushyConductivity::front_side);
   P.T[3] = P.T[0];  // exactly (e(T) and T(e) agree to round-off)
   const Pair<2> to_wall{0, 3, 1e-4, 0.0, Vec<2>(-1e-4, 0.0), Vec<2>::Zero(), Vec<2>::Zero()};
   const Pair<2> from_wall{3, 0, 1e-4, 0.0, Vec<2>(1e-4, 0.0), Vec<2>::Zero(), Vec<2>::Zero()};
-  CHECK(Conduction::conductance(P, cold, warm, to_wall) == Conduction::conductance(P, cold, warm, from_wall));
+  CHECK(Conduction::conductance(P, l, to_wall) == Conduction::conductance(P, l, from_wall));
 
-  update_thermodynamic_state(P, {w, al}, cold, warm, w.lambda_s, MushyConductivity::mixture);
+  update_thermodynamic_state(P, {w, al}, l, w.lambda_s, MushyConductivity::mixture);
   const double mixed = 0.5 * (w.lambda_s + w.lambda_l);
   CHECK_THAT(cold[0], WithinRel(mixed, 1e-12));
   CHECK(warm[0] == cold[0]);
 }
 
+TEST_CASE("two particles of freezing water conduct through Kirchhoff's potential", "[thermal][phase]") {
+  const auto w = water();
+  const auto& c = w.curve;
+  // Phi = int lambda dT, lambda linear in T across the mushy range: continuous, and its slope lambda
+  const auto Phi = [&](double T) { return kirchhoff_potential(c, w.lambda_s, w.lambda_l, T); };
+  CHECK_THAT(Phi(c.T_s), WithinAbs(0.0, 1e-15));
+  CHECK_THAT(Phi(c.T_l), WithinRel(0.5 * (w.lambda_s + w.lambda_l) * (c.T_l - c.T_s), 1e-12));
+  CHECK_THAT((Phi(-5.0) - Phi(-6.0)), WithinRel(w.lambda_s, 1e-12));
+  CHECK_THAT((Phi(6.0) - Phi(5.0)), WithinRel(w.lambda_l, 1e-12));
+  CHECK_THAT((Phi(c.T_l + 1e-7) - Phi(c.T_l - 1e-7)) / 2e-7, WithinRel(w.lambda_l, 1e-6));
+
+  Particles<2> P;
+  const double e_mushy = c.enthalpy(0.5 * (c.T_s + c.T_l));
+  P.add(Kind::fluid, Vec<2>(0.0, 0.0), Vec<2>::Zero(), 1e-5, 1e-5, 1000.0, e_mushy, 0, false);
+  P.add(Kind::ice, Vec<2>(0.0, -1e-4), Vec<2>::Zero(), 1e-5, 1e-5, 1000.0, c.enthalpy(-10.0), 0, false);
+  P.add(Kind::fluid, Vec<2>(0.0, 1e-4), Vec<2>::Zero(), 1e-5, 1e-5, 1000.0, c.enthalpy(10.0), 0, false);
+  P.add(Kind::fluid, Vec<2>(0.0, 2e-4), Vec<2>::Zero(), 1e-5, 1e-5, 1000.0, c.enthalpy(12.0), 0, false);
+  Conductivity l;
+  l.resize(4);
+  update_thermodynamic_state(P, {w}, l, w.lambda_s, MushyConductivity::kirchhoff);
+  using Conduction = HeatConduction<2, HarmonicInterface>;
+  const auto pair = [](std::size_t i, std::size_t j) { return Pair<2>{i, j, 1e-4, 0.0, Vec<2>::Zero(), Vec<2>::Zero(), Vec<2>::Zero()}; };
+  // within one phase 2 lambda, the harmonic form's value
+  CHECK_THAT(Conduction::conductance(P, l, pair(2, 3)), WithinRel(2.0 * w.lambda_l, 1e-12));
+  // across the front, the temperature each phase spans weights its conductivity
+  const double across = (w.lambda_l * 9.5 + 0.5 * (w.lambda_s + w.lambda_l) + w.lambda_s * 9.5) / 20.0;
+  CHECK_THAT(Conduction::conductance(P, l, pair(2, 1)), WithinRel(2.0 * across, 1e-9));
+  // the freezing particle conducts nearly as ice toward the ice, nearly as water toward the water
+  const double to_ice = 2.0 * (Phi(P.T[0]) - Phi(-10.0)) / (P.T[0] + 10.0);
+  CHECK_THAT(Conduction::conductance(P, l, pair(0, 1)), WithinRel(to_ice, 1e-9));
+  CHECK(to_ice > 1.95 * w.lambda_s);
+  CHECK(Conduction::conductance(P, l, pair(0, 2)) < 1.1 * 2.0 * w.lambda_l);
+  // the same read from either end
+  CHECK(Conduction::conductance(P, l, pair(1, 2)) == Conduction::conductance(P, l, pair(2, 1)));
+  CHECK(Conduction::conductance(P, l, pair(1, 0)) == Conduction::conductance(P, l, pair(0, 1)));
+}
+
 TEST_CASE("the freezing front conducts through its own ice", "[thermal][verification]") {
   // The one-phase Stefan front at 15 layers: with the mixed conductivity it lags by about half a
-  // spacing (5 %), with the front-side conductivity it is within 1 %.
+  // spacing (5 %), with the front-side conductivity and with Kirchhoff's potential it is within 1 %.
   StefanParams p{.T_wall = -20.0, .T_initial = 0.0, .cells = 30, .scheme = HeatScheme::implicit};
+  const double kirchhoff = verify_stefan(p).error;
+  p.mushy = MushyConductivity::front_side;
   const double front_side = verify_stefan(p).error;
   p.mushy = MushyConductivity::mixture;
   const double mixture = verify_stefan(p).error;
+  CHECK(kirchhoff < 0.01);
   CHECK(front_side < 0.01);
   CHECK(mixture > 0.04);
 }

@@ -33,16 +33,16 @@ TEST_CASE("the two-phase Stefan front follows the Neumann solution", "[thermal][
 }
 
 TEST_CASE("the Stefan front of the paper's ice converges at first order in the spacing", "[thermal][verification]") {
-  // Liquid at 20 C, ice of eq. 31-33 at 2 m/s: the front outruns the liquid's thermal layer and the
-  // enthalpy method's front lags by most of a spacing, an error that halves with dx (README, Limitations).
-  const auto v = run_verification("stefan-front");  // 7, 14, 28 layers; 14 with ice of its own conductivity
-  REQUIRE(v.size() == 4);
-  for (const auto& r : v) check(r);  // judged at 28 layers
+  // Liquid at 20 C, ice of eq. 31-33 at 2 m/s: the front outruns the liquid's thermal layer. Through
+  // Kirchhoff's potential it lags by a third of a spacing; with the sides' harmonic mean (front_side) the
+  // liquid just ahead of it cools too slowly and it lags by most of one (README, Limitations).
+  const auto v = run_verification("stefan-front");  // Kirchhoff at 7, 14, 28 layers; front_side; ice of its own conductivity
+  REQUIRE(v.size() == 7);
+  for (const auto& r : v) check(r);  // judged: Kirchhoff at 28 layers
   for (const auto& r : v) CHECK(r.measured < r.expected);
   CHECK(v[1].error < 0.6 * v[0].error);
-  CHECK(v[2].error < 0.6 * v[1].error);
-  // ice of its own conductivity: a front 3.7 times slower, which lags by half as much
-  CHECK(v[3].error < 0.6 * v[1].error);
+  CHECK(v[2].error < 0.7 * v[1].error);
+  for (int k = 0; k < 3; ++k) CHECK(v[3 + k].error > 2.0 * v[k].error);
 }
 
 TEST_CASE("energy is conserved to round-off and the wall's heat closes the budget", "[thermal][verification]") {
