@@ -28,14 +28,22 @@ template <int D> struct FluidConstants {
 // Thermal conductivity of each particle, W/(m K), on its two sides: toward colder and toward warmer
 // neighbours (they differ only while it freezes or melts, MushyConductivity: its ice then lies on the
 // cold side, its liquid on the warm side); and Kirchhoff's potential Phi(T) = int lambda dT, W/m, through
-// which two particles of one material conduct where `kirchhoff` is set.
+// which two particles of one material conduct where `kirchhoff` is set. `state` packs what a pair needs
+// to choose its form into one byte a particle: 0 where the potential is not used (a held particle, or
+// `kirchhoff` off), else 0x80 | material << 2 | phase (0 solid, 1 liquid, 2 mushy).
 struct Conductivity {
   std::vector<double> cold, warm, potential;
+  std::vector<std::uint8_t> state;
   bool kirchhoff = false;
+  static constexpr std::uint8_t mushy = 2;
+  static std::uint8_t pack(bool potential_used, std::uint8_t material, double phi) {
+    if (!potential_used) return 0;
+    return static_cast<std::uint8_t>(0x80 | material << 2 | (phi <= 0.0 ? 0 : phi >= 1.0 ? 1 : mushy));
+  }
   std::size_t size() const { return cold.size(); }
-  void resize(std::size_t N) { cold.resize(N, 0.0); warm.resize(N, 0.0); potential.resize(N, 0.0); }
+  void resize(std::size_t N) { cold.resize(N, 0.0); warm.resize(N, 0.0); potential.resize(N, 0.0); state.resize(N, 0); }
   void permute(const std::vector<std::uint32_t>& order) {
-    rime::permute(cold, order); rime::permute(warm, order); rime::permute(potential, order);
+    rime::permute(cold, order); rime::permute(warm, order); rime::permute(potential, order); rime::permute(state, order);
   }
 };
 

@@ -2,6 +2,7 @@
 // rime.thermal:conduction: SPH heat conduction and the work terms of the energy equation (eq. 6/14).
 module;
 #include <cmath>
+#include <cstdint>
 #include <vector>
 export module rime.thermal:conduction;
 import rime.fluid;
@@ -43,18 +44,18 @@ template <int D, class Interface> struct HeatConduction {
   // the potential, 2 (Phi_j - Phi_i) / (T_j - T_i): 2 lambda within one phase, as the harmonic form has it.
   __attribute__((always_inline)) static double conductance(const Particles<D>& P, const Conductivity& l, const Pair<D>& q) {
     const double Ti = P.T[q.i], Tj = P.T[q.j];
-    const bool held = P.T_held[q.i] | P.T_held[q.j];
-    if (l.kirchhoff && P.material[q.i] == P.material[q.j] && !held) {
-      const double phi = P.phi[q.i];
-      if (phi == P.phi[q.j] && (phi == 0.0 || phi == 1.0)) return l.cold[q.i] + l.cold[q.j];  // one phase
+    const std::uint8_t si = l.state[q.i], sj = l.state[q.j];  // one byte each: most pairs are decided here
+    if (si == sj && si != 0 && (si & 3) != Conductivity::mushy) return 2.0 * l.cold[q.i];  // one material, one phase
+    if (si != 0 && sj != 0 && (si >> 2) == (sj >> 2)) {  // one material, evolving, across phases
       const double dT = Tj - Ti;
       // below 1 nK the secant loses its digits; the flux is nil there either way
       if (std::abs(dT) > 1e-9) return 2.0 * (l.potential[q.j] - l.potential[q.i]) / dT;
       return 0.5 * (l.cold[q.i] + l.warm[q.i] + l.cold[q.j] + l.warm[q.j]);
     }
     // Without branches: which end is warmer is data-dependent and unpredictable in a moving liquid, so
-    // the sides are chosen by address (Hu 2 m/s, R/dx = 20: rates sweep 4.38 s, with branches 4.75 s,
-    // and 6.9 s when this and operator() were not inlined; 3.95 s with one conductivity a particle).
+    // the sides are chosen by address (Hu 2 m/s, R/dx = 20, front_side: rates sweep 4.38 s, with
+    // branches 4.75 s, and 6.9 s when this and operator() were not inlined; 3.95 s with one conductivity
+    // a particle). Kirchhoff's test by the state byte: 5.36 s, by material, held flags and phi 5.85 s.
     const bool i_warmer = (Tj < Ti) | ((Tj == Ti) & (q.j < q.i));
     const double* side_i = i_warmer ? l.cold.data() : l.warm.data();
     const double* side_j = i_warmer ? l.warm.data() : l.cold.data();

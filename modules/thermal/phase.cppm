@@ -69,6 +69,7 @@ void update_thermodynamic_state(Particles<D>& P, const std::vector<Material>& ma
       lambda.warm[i] = solid + (mat.lambda_l - solid) * std::min(1.0, 4.0 * phi);
     }
     lambda.potential[i] = mat.curve.L > 0.0 ? kirchhoff_potential(mat.curve, solid, mat.lambda_l, P.T[i]) : solid * P.T[i];
+    lambda.state[i] = Conductivity::pack(lambda.kirchhoff && !P.T_held[i], P.material[i], phi);
   }
 }
 
