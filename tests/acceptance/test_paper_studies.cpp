@@ -166,8 +166,8 @@ TEST_CASE("Hu et al.: spreading rises with impact speed", "[acceptance][paper]")
 }
 
 // The paper's model: its eq. 33 makes the ice conductivity grow as v^0.99, and that is where most of the
-// paper's trend comes from (measured 1.999 s at 1 m/s against 1.179 s at 2 m/s; R/dx = 20: 2.110 against
-// 0.625 s).
+// paper's trend comes from (measured 1.486 s at 1 m/s against 0.805 s at 2 m/s; R/dx = 20: 1.805 against
+// 0.487 s).
 TEST_CASE("Hu et al.: icing time falls with impact speed", "[acceptance][paper]") {
   const Outcome &slow = hu_slow(), &fast = hu_fast();
   INFO("icing time " << slow.icing_time << " s at 1 m/s, " << fast.icing_time << " s at 2 m/s");
@@ -179,7 +179,7 @@ TEST_CASE("Hu et al.: icing time falls with impact speed", "[acceptance][paper]"
 // With ice of its own conductivity (eq. 31-33 off) the trend is the spreading's: the faster drop spreads
 // thinner. It failed while each run had its own sound speed (20 U), whose self-similar spreading left the
 // centre column a little thicker at 2 m/s (R/dx = 8: 2.20 s at 1 m/s against 2.73 s); with the study's
-// one sound speed, measured 2.932 against 2.748 s (R/dx = 20: 3.369 / 2.023 / 1.794 / 1.739 s at 1 / 1.4 /
+// one sound speed, measured 2.396 against 2.289 s (R/dx = 20: 3.051 / 1.797 / 1.633 / 1.575 s at 1 / 1.4 /
 // 1.7 / 2 m/s).
 TEST_CASE("Hu et al. with physical ice: icing time falls with impact speed", "[acceptance][paper]") {
   auto physical = [](double v) { DropletImpact d = hu_case(v, 8); d.ice.enabled = false; return run(d); };
@@ -221,7 +221,7 @@ TEST_CASE("Chen et al.: freezing starts in the bottom layer", "[acceptance][pape
 }
 
 // The front's direction, not the first particle (which at R/dx = 8 froze beyond the contact line).
-// Passes here (R/dx = 8: inner / outer medians 0.244 / 0.193 s), so it guards the order; known to fail
+// Passes here (R/dx = 8: inner / outer medians 0.178 / 0.144 s), so it guards the order; known to fail
 // at finer resolution (the next test, which alone keeps [!mayfail]): a contact-layer particle freezes in a time that goes
 // with its own height above the wall, which the impact leaves between 0.5 and 1 spacing (correlation
 // 0.85-0.90 at R/dx = 8-20), and about as dx^2, long before the liquid above it is felt (h^2 / alpha of
@@ -237,8 +237,8 @@ TEST_CASE("Chen et al.: in the bottom layer freezing runs from the edge to the m
   CHECK(r.bottom_outer_median < r.bottom_inner_median);
 }
 
-// The same at finer resolution, hidden (30 s): measured inner / outer medians 0.082 / 0.073 s at
-// R/dx = 12, 0.043 / 0.044 s at 16 (the paper's particle size), 0.032 / 0.042 s at 20.
+// The same at finer resolution, hidden (30 s): measured inner / outer medians 0.059 / 0.053 s at
+// R/dx = 12, 0.030 / 0.034 s at 16 (the paper's particle size), 0.022 / 0.030 s at 20.
 TEST_CASE("Chen et al.: freezing from the edge at the paper's resolution", "[.][acceptance][paper][resolution][!mayfail]") {
   for (int cells : {12, 16, 20}) {
     const Outcome r = chen_at(cells);
