@@ -103,6 +103,10 @@ private:
     std::visit([&](const auto& kern) { search_.refresh(P_.x, kern, pairs_); }, kernel_);
     pairs_current_ = true;
   }
+  void require_materials() const {
+    for (auto m : P_.material) require(m < S_.materials.size(), "particle material index", m, "< number of materials");
+    require(S_.materials.size() <= 32, "number of materials", S_.materials.size(), "<= 32 (a conductivity state packs the index in 5 bits)");
+  }
   void thermo_update() {
     const Stopwatch watch(times_.update);
     if (S_.options.heat) update_thermal_fields();
@@ -173,8 +177,7 @@ Solver<D>::Solver(SolverSetup<D> setup)
   const std::size_t N = P_.size();
   aux_.resize(N);
   rates_.resize(N);
-  for (auto m : P_.material) require(m < S_.materials.size(), "particle material index", m, "< number of materials");
-  require(S_.materials.size() <= 32, "number of materials", S_.materials.size(), "<= 32 (a conductivity state packs the index in 5 bits)");
+  require_materials();
   mark_walls_fixed();
   update_thermal_fields();  // T, phi and the conductivities from e
   evaluate(true);
@@ -194,8 +197,7 @@ Solver<D>::Solver(SolverSetup<D> setup, const SolverState<D>& st)
   const std::size_t N = P_.size();
   require(st.neighbour_reference.size() == N && aux_.lambda.size() == N && rates_.de.size() == N,
           "saved solver state: particles", N, "equal to the saved state's");
-  for (auto m : P_.material) require(m < S_.materials.size(), "particle material index", m, "< number of materials");
-  require(S_.materials.size() <= 32, "number of materials", S_.materials.size(), "<= 32 (a conductivity state packs the index in 5 bits)");
+  require_materials();
   aux_.surface.assign(N, Vec<D>::Zero());  // not saved: each flow evaluation computes it before the rates
   aux_.lambda.resize(N);  // the warm side and the potential are not saved: functions of e, as T, phi and the cold side are
   update_thermal_fields();

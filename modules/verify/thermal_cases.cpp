@@ -56,8 +56,8 @@ RunOptions heat_run(double t_end, int outputs = 1, HeatScheme scheme = HeatSchem
 }
 const char* suffix(HeatScheme s) { return s == HeatScheme::implicit ? "-implicit" : ""; }
 std::string mushy_note(MushyConductivity m) {
-  return m == MushyConductivity::mixture ? "; a freezing particle's conductivity mixed on every side (reported, not judged)"
-                                         : "; the sided conductivity without Kirchhoff's potential (front_side; reported, not judged)";
+  return m == MushyConductivity::mixture ? "; a freezing particle's conductivity mixed on every side"
+                                         : "; the sided conductivity without Kirchhoff's potential (front_side)";
 }
 const char* suffix(MushyConductivity m) {
   return m == MushyConductivity::mixture ? "-mixture" : m == MushyConductivity::front_side ? "-front-side" : "";
@@ -135,7 +135,7 @@ Verification verify_stefan(const StefanParams& p) {
           "freezing-front position, worst relative error", worst, 0.0, worst, 0.03,
           "wall " + fmt_num(p.T_wall) + " C, liquid " + fmt_num(T_start) + " C, lambda = " + fmt_num(lambda) + ", " +
               std::to_string(p.cells) + " layers of 1e-4 m, " + std::to_string(samples) + " samples to t = " + fmt_num(t_end) + " s" +
-              (judged ? "" : mushy_note(p.mushy)),
+              (judged ? "" : mushy_note(p.mushy) + " (reported, not judged)"),
           judged};
 }
 
