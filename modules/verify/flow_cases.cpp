@@ -197,7 +197,7 @@ namespace {
 // c^2 / (R U t') fitted through the origin over the window, c the observed wetted half-width
 template <int D> double early_spreading_coefficient(const EarlySpreadingParams& p) {
   DropletImpact d;
-  d.radius = p.radius; d.speed = p.speed; d.cells = p.cells; d.heat = false;
+  d.radius = p.radius; d.speed = p.speed; d.cells = p.cells; d.heat = false; d.wall_viscosity = p.wall_viscosity;
   d.wall_width = std::ceil(2.0 * std::sqrt(4.0 * p.tau_to) + 1.0);  // the wetted width at tau_to and a radius, in whole R
   const Case<D> c = droplet_on_wall<D>(d);
   const double time_scale = droplet_time(d), tau_contact = d.gap / p.cells;
@@ -221,11 +221,13 @@ Verification verify_early_spreading(const EarlySpreadingParams& p) {
   require(p.tau_from > 0.0 && p.tau_to > p.tau_from, "tau_to", p.tau_to, "above tau_from > 0");
   const double k = p.dimension == 2 ? early_spreading_coefficient<2>(p) : early_spreading_coefficient<3>(p);
   const double wagner = p.dimension == 2 ? 4.0 : 3.0;
-  return {p.dimension == 2 ? "early-spreading" : "early-spreading-3d", "c^2 / (R U t') of the wetted half-width c, fitted", k, wagner,
-          std::abs(std::sqrt(k / wagner) - 1.0), 0.10,
+  const bool judged = p.wall_viscosity == WallViscosity::approaching_only;
+  return {std::string(p.dimension == 2 ? "early-spreading" : "early-spreading-3d") + (judged ? "" : "-symmetric"),
+          "c^2 / (R U t') of the wetted half-width c, fitted", k, wagner, std::abs(std::sqrt(k / wagner) - 1.0), 0.10,
           fmt_num(p.speed) + " m/s, R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) + ", U t'/R in [" + fmt_num(p.tau_from) +
               ", " + fmt_num(p.tau_to) + "], Wagner's " + (p.dimension == 2 ? "2-D c^2 = 4 R U t'" : "3-D c^2 = 3 R U t'") +
-              " (error relative on c)"};
+              " (error relative on c)" + (judged ? "" : "; the studies' symmetric wall viscosity (reported, not judged)"),
+          judged};
 }
 
 Verification verify_time_order(const ConvergenceParams& p) {

@@ -10,7 +10,7 @@ namespace rime {
 
 std::vector<std::string> verification_names() {
   return {"hydrostatic", "laplace", "oscillation", "contact-angle", "contact-line-force", "film-at-rest", "momentum", "dambreak",
-          "no-penetration", "early-spreading", "time-order", "contact-temperature", "slab", "stefan1", "stefan2", "stefan-front", "energy",
+          "no-penetration", "early-spreading", "early-spreading-symmetric", "time-order", "contact-temperature", "slab", "stefan1", "stefan2", "stefan-front", "energy",
           "latent-plateau", "heat-schemes"};
 }
 
@@ -65,6 +65,9 @@ std::vector<Verification> run_verification(const std::string& name, double scale
   if (name == "no-penetration") return {verify_no_penetration({.cells = cells(10)})};
   if (name == "early-spreading")
     return {verify_early_spreading({.cells = cells(40)}), verify_early_spreading({.cells = cells(40), .speed = 2.0})};
+  if (name == "early-spreading-symmetric")
+    return {verify_early_spreading({.cells = cells(40), .wall_viscosity = WallViscosity::symmetric}),
+            verify_early_spreading({.cells = cells(40), .speed = 2.0, .wall_viscosity = WallViscosity::symmetric})};
   if (name == "early-spreading-3d") return {verify_early_spreading({.cells = cells(8), .dimension = 3})};
   if (name == "time-order")
     return {verify_time_order({.cells = cells(10)}), verify_time_order({.cells = cells(10), .integrator = Integrator::verlet}),

@@ -107,6 +107,8 @@ Verification verify_no_penetration(const PenetrationParams& = {});
 // ejecta sheet ahead of Wagner's turnover point: not converged (README, Limitations).
 struct EarlySpreadingParams {
   double radius = 1.3e-3; int cells = 20; double speed = 1.0; double tau_from = 0.1, tau_to = 0.3; int dimension = 2;
+  // the paper's switch is judged; the symmetric form of the paper's studies (hu_case) is reported
+  WallViscosity wall_viscosity = WallViscosity::approaching_only;
 };
 Verification verify_early_spreading(const EarlySpreadingParams& = {});
 
