@@ -31,7 +31,7 @@ struct RunArgs {
   bool quiet = false;
   bool physical_ice = false;        // ice keeps its own conductivity: the paper's eq. 31-33 correction off
   bool flow_only = false;           // no heat transfer or freezing: the run ends at flow_until (a spreading study)
-  std::string wall_viscosity;       // non-empty: WallViscosity by name (else the case's, the paper's for the presets)
+  std::string wall_viscosity;       // non-empty: WallViscosity by name (else the case's, symmetric for the presets)
   double artificial_viscosity = 0.0;  // > 0: alpha of eq. 9 (else the case's, 0.1 for the presets)
   int artificial_viscosity_resolution = 0;  // > 0: alpha is that at this R/dx and goes with R/dx (DropletImpact)
   double particle_shifting = -1.0;  // >= 0: A of ParticleShifting (else the case's, 0 for the presets)

@@ -47,7 +47,7 @@ void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
   c->add_flag("--flow-only", r.flow_only, "no heat transfer or freezing: the run ends at --flow-until / --flow-times (default 4 R/U)");
   c->add_flag("--physical-ice", r.physical_ice, "ice keeps its own conductivity (the paper's eq. 31-33 correction off)");
   c->add_option("--wall-viscosity", r.wall_viscosity,
-                "eq. 9 against the wall: approaching_only (the paper's) | symmetric (README)")
+                "eq. 9 against the wall: symmetric (the studies' default, README) | approaching_only (the paper's switch)")
       ->check(CLI::IsMember({"approaching_only", "symmetric"}));
   c->add_option("--artificial-viscosity", r.artificial_viscosity, "alpha of eq. 9 (the paper's 0.1; its viscosity alpha h c / 8 goes with h)")
       ->check(CLI::Range(0.001, 1.0));

@@ -153,6 +153,8 @@ inline DropletImpact hu_case(double speed, int cells = 20) {
   d.sweep_speed = 2.0;  // c = 40 m/s at every speed of the study
   d.wall_material = aluminium(); d.wall_temperature = -25.0;
   d.ice.enabled = true;
+  // eq. 9 both ways at half strength: the paper's switch lifts the sliding lamella off the wall (Model decisions)
+  d.wall_viscosity = WallViscosity::symmetric;
   return d;
 }
 
@@ -164,6 +166,7 @@ inline DropletImpact chen_case() {
   d.wall_material = aluminium(); d.wall_temperature = -20.0;
   d.wall_width = 20.0; d.wall_layers = 5;
   d.ice.enabled = true;
+  d.wall_viscosity = WallViscosity::symmetric;  // as hu_case: the bottom layer lies on the wall
   return d;
 }
 

@@ -17,19 +17,21 @@ struct Outcome {
   double first_frozen_height = -1.0;
   bool frozen_fraction_monotone = true, wall_crossed = false, mass_conserved = true;
   long liquid_at_heat_start = -1, close_pairs_at_heat_start = 0;  // liquid pairs closer than dx/2
-  // median time, s, at which the contact layer's particles (centres within dx of the wall at the heat-stage
+  // median time, s, at which the bottom band's particles (centres within R_d / 8 of the wall at the heat-stage
   // start) freeze, in its inner and outer half (lateral position below / above half the wetted half-width)
   double bottom_inner_median = std::numeric_limits<double>::quiet_NaN(), bottom_outer_median = bottom_inner_median;
 };
 
-// The contact layer at the heat-stage start, and when each of its particles froze (infinity: not yet).
-struct ContactLayer {
+// The bottom band at the heat-stage start, and when each of its particles froze (infinity: not yet). The
+// band is R_d / 8 deep at every resolution, the contact layer at R/dx = 8: a single layer of particles
+// freezes in a time that goes as dx^2, a band of fixed depth in one that converges.
+struct BottomBand {
   std::vector<std::uint32_t> id;
   std::vector<double> lateral, frozen_at;  // lateral: |x| / wetted half-width
-  void track(const Snapshot<2>& s, double dx, double R) {
+  void track(const Snapshot<2>& s, double R) {
     if (id.empty())
       for (std::size_t i = 0; i < s.x.size(); ++i)
-        if (s.kind[i] != Kind::wall && s.x[i][1] < dx) {
+        if (s.kind[i] != Kind::wall && s.x[i][1] < R / 8.0) {
           id.push_back(s.id[i]);
           lateral.push_back(std::abs(s.x[i][0]) / (s.obs.spreading * R));
           frozen_at.push_back(std::numeric_limits<double>::infinity());
@@ -63,7 +65,7 @@ Outcome run(const DropletImpact& d) {
   const RunOptions o = impact_run(d);  // the heat stage starts at maximum spreading
   Outcome r;
   double last_frozen = 0.0, droplet_mass = -1.0;
-  ContactLayer contact;
+  BottomBand bottom;
   for (const auto& s : simulate(c, o)) {
     double mass = 0.0;  // liquid and ice: particles never change their mass, so this is exact
     for (std::size_t i = 0; i < s.x.size(); ++i)
@@ -78,14 +80,14 @@ Outcome run(const DropletImpact& d) {
       r.liquid_at_heat_start = static_cast<long>(std::count(s.kind.begin(), s.kind.end(), Kind::fluid));
       r.close_pairs_at_heat_start = close_liquid_pairs(s, c.dx);
     }
-    if (s.stage == Stage::heat) contact.track(s, c.dx, d.radius);
+    if (s.stage == Stage::heat) bottom.track(s, d.radius);
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (s.kind[i] == Kind::fluid && s.x[i][1] < -0.5 * c.dx) r.wall_crossed = true;
       if (r.first_frozen_height < 0.0 && s.kind[i] == Kind::ice) r.first_frozen_height = s.x[i][1];
     }
   }
-  r.bottom_inner_median = contact.median_freezing(false);
-  r.bottom_outer_median = contact.median_freezing(true);
+  r.bottom_inner_median = bottom.median_freezing(false);
+  r.bottom_outer_median = bottom.median_freezing(true);
   return r;
 }
 }  // namespace
@@ -108,7 +110,8 @@ TEST_CASE("Hu et al.: no step breaks the invariants", "[acceptance][paper]") {
 // Known to fail (found in session 6): the impact packs liquid particles into clusters, many at the
 // midpoints between wall particles, some onto one point (the Chen run, flowed past 4 R/U, put six on
 // one point by 8.2 ms). At the heat-stage start, R/dx = 8: 84 pairs closer than dx/2 among 208 liquid
-// particles at 2 m/s, 53 at 1 m/s; R/dx = 20: 302 among 1264. Not the kernel's pairing instability
+// particles at 2 m/s, 53 at 1 m/s; R/dx = 20: 302 among 1264 (the paper's wall switch; with the studies'
+// symmetric wall form 66 and 55 at R/dx = 8). Not the kernel's pairing instability
 // (Wendland C2 at h = 2 dx clusters as much), nor surface tension, XSPH or the wall repulsion's lateral
 // part (each switched off in turn); the initial lattice has no such pair. Monaghan's artificial stress
 // (a repulsion within about dx where p < 0, not in the paper) prevents them: the next test.
@@ -121,7 +124,7 @@ TEST_CASE("Hu et al.: the impact keeps liquid particles apart", "[acceptance][pa
 }
 
 // Close liquid pairs at the heat-stage start with Monaghan's artificial stress at epsilon and particle
-// shifting at A (both 0: the paper's model).
+// shifting at A (both 0: the studies' model).
 long close_pairs_with(double epsilon, double A = 0.0) {
   DropletImpact d = hu_case(2.0, 8);
   d.artificial_stress = epsilon;
@@ -131,34 +134,35 @@ long close_pairs_with(double epsilon, double A = 0.0) {
     if (s.stage == Stage::heat) return close_liquid_pairs(s, c.dx);
   return -1;
 }
-long close_pairs_paper() { static const long n = close_pairs_with(0.0); return n; }
+long close_pairs_plain() { static const long n = close_pairs_with(0.0); return n; }
 
 // Measured (session 7): a short-range repulsion where the pressure is negative prevents the clusters,
 // R/dx = 8 at 2 m/s: 84 / 50 / 28 / 6 pairs at epsilon = 0 / 0.2 / 0.3 / 0.5; R/dx = 20: 302 / 78 / 24 / 4
 // (0.2 / 0.3 / 0.5). It is not the default: it changes the spreading (R/dx = 20, epsilon = 0.5:
 // beta_max 4.13 / 3.75 / 4.31 / 4.05 at 1 / 1.4 / 1.7 / 2 m/s, no longer rising with speed).
 TEST_CASE("Hu et al.: artificial stress keeps the impact's liquid particles apart", "[acceptance][paper]") {
-  const long paper = close_pairs_paper(), stressed = close_pairs_with(0.5);
-  INFO(paper << " close pairs with the paper's model, " << stressed << " with artificial stress 0.5");
+  const long plain = close_pairs_plain(), stressed = close_pairs_with(0.5);
+  INFO(plain << " close pairs without a remedy, " << stressed << " with artificial stress 0.5");
   REQUIRE(stressed >= 0);
-  CHECK(stressed * 5 <= paper);
+  CHECK(stressed * 5 <= plain);
 }
 
 // Particle shifting (Lind et al. 2012) spreads the particles evenly where they are not on the surface;
 // measured, R/dx = 8 at 2 m/s: 84 close pairs without, 8 with A = 1; R/dx = 20: 302 without, 2 with A = 1.
 TEST_CASE("Hu et al.: particle shifting keeps the impact's liquid particles apart", "[acceptance][paper]") {
-  const long paper = close_pairs_paper(), shifted = close_pairs_with(0.0, 1.0);
-  INFO(paper << " close pairs with the paper's model, " << shifted << " with particle shifting A = 1");
+  const long plain = close_pairs_plain(), shifted = close_pairs_with(0.0, 1.0);
+  INFO(plain << " close pairs without a remedy, " << shifted << " with particle shifting A = 1");
   REQUIRE(shifted >= 0);
-  CHECK(shifted * 5 <= paper);
+  CHECK(shifted * 5 <= plain);
 }
 
 // With a sound speed of 20 U for each run the artificial viscosity alpha h c / 8 grew with U, the
 // impact's Reynolds number U R / (alpha h c / 8) was the same at every speed, and up to 4 R/U the
 // spreading was self-similar, R(t)/R_d = f(t U / R_d): 4.50 at 1 m/s against 4.58 at 2 m/s, less than the
 // measure's noise. With the study's one sound speed (40 m/s, hu_case) that Reynolds number rises with
-// U as the real one does: measured 3.573 against 4.581 (R/dx = 20: 4.043 / 4.527 / 4.962 / 4.891 at
-// 1 / 1.4 / 1.7 / 2 m/s, R/dx = 40: 4.316 / 4.506 / 5.096 / 5.807).
+// U as the real one does. With the studies' symmetric wall form (hu_case) measured 3.640 against 4.136
+// (R/dx = 20: 3.693 / 3.966 / 4.078 / 4.407 at 1 / 1.4 / 1.7 / 2 m/s; with the paper's switch 4.043 / 4.527 /
+// 4.962 / 4.891, not rising from 1.7 to 2 m/s).
 TEST_CASE("Hu et al.: spreading rises with impact speed", "[acceptance][paper]") {
   const Outcome &slow = hu_slow(), &fast = hu_fast();
   INFO("beta_max " << slow.beta_max << " at 1 m/s, " << fast.beta_max << " at 2 m/s");
@@ -166,8 +170,8 @@ TEST_CASE("Hu et al.: spreading rises with impact speed", "[acceptance][paper]")
 }
 
 // The paper's model: its eq. 33 makes the ice conductivity grow as v^0.99, and that is where most of the
-// paper's trend comes from (measured 1.486 s at 1 m/s against 0.805 s at 2 m/s; R/dx = 20: 1.805 against
-// 0.487 s).
+// paper's trend comes from (measured 1.359 s at 1 m/s against 0.792 s at 2 m/s; R/dx = 20: 1.032 / 0.731 /
+// 0.590 / 0.486 s at 1 / 1.4 / 1.7 / 2 m/s).
 TEST_CASE("Hu et al.: icing time falls with impact speed", "[acceptance][paper]") {
   const Outcome &slow = hu_slow(), &fast = hu_fast();
   INFO("icing time " << slow.icing_time << " s at 1 m/s, " << fast.icing_time << " s at 2 m/s");
@@ -178,11 +182,12 @@ TEST_CASE("Hu et al.: icing time falls with impact speed", "[acceptance][paper]"
 
 // With ice of its own conductivity (eq. 31-33 off) the trend is the spreading's: the faster drop spreads
 // thinner. It failed while each run had its own sound speed (20 U), whose self-similar spreading left the
-// centre column a little thicker at 2 m/s (R/dx = 8: 2.20 s at 1 m/s against 2.73 s); with the study's
-// one sound speed, measured 2.396 against 2.289 s (R/dx = 20: 3.051 / 1.797 / 1.633 / 1.575 s at 1 / 1.4 /
-// 1.7 / 2 m/s).
+// centre column a little thicker at 2 m/s (R/dx = 8: 2.20 s at 1 m/s against 2.73 s). With the study's
+// one sound speed and the symmetric wall form, measured 1.862 against 1.678 s at R/dx = 12 (10: 1.900 /
+// 1.863; 20: 1.735 / 1.571). Not at R/dx = 8, where the lamella is two or three particles thick: 2.205
+// against 2.261 s (the paper's switch there: 2.396 against 2.289), so this test runs at 12 (25 s).
 TEST_CASE("Hu et al. with physical ice: icing time falls with impact speed", "[acceptance][paper]") {
-  auto physical = [](double v) { DropletImpact d = hu_case(v, 8); d.ice.enabled = false; return run(d); };
+  auto physical = [](double v) { DropletImpact d = hu_case(v, 12); d.ice.enabled = false; return run(d); };
   const Outcome slow = physical(1.0), fast = physical(2.0);
   INFO("icing time " << slow.icing_time << " s at 1 m/s, " << fast.icing_time << " s at 2 m/s");
   REQUIRE(std::isfinite(slow.icing_time));
@@ -190,6 +195,7 @@ TEST_CASE("Hu et al. with physical ice: icing time falls with impact speed", "[a
   CHECK(fast.icing_time < slow.icing_time);
 }
 
+// Measured 1.264 s at -15 C against 0.579 s at -35 C (R/dx = 20: 0.783 / 0.485 / 0.356 s at -15 / -25 / -35 C).
 TEST_CASE("copper wall: icing time falls as the wall gets colder", "[acceptance][paper]") {
   const Outcome warm = run(copper_case(-15.0, 2.0, 8)), cold = run(copper_case(-35.0, 2.0, 8));
   INFO("icing time at -15 C " << warm.icing_time << " s, at -35 C " << cold.icing_time << " s");
@@ -208,7 +214,7 @@ Outcome chen_at(int cells) {
   if (cells != 16) d.wall_layers = 0;  // the paper's 5 layers are its particle size's
   return run(d);
 }
-const Outcome& chen() { static const Outcome r = chen_at(8); return r; }
+const Outcome& chen() { static const Outcome r = chen_at(16); return r; }  // the paper's sizes (chen_case)
 }  // namespace
 
 TEST_CASE("Chen et al.: freezing starts in the bottom layer", "[acceptance][paper]") {
@@ -217,30 +223,29 @@ TEST_CASE("Chen et al.: freezing starts in the bottom layer", "[acceptance][pape
   CHECK_FALSE(r.wall_crossed);
   CHECK(r.mass_conserved);
   REQUIRE(r.first_frozen_height >= 0.0);
-  CHECK(r.first_frozen_height < 1e-3 / 8);  // in the contact layer (its centre sits at dx/2)
+  CHECK(r.first_frozen_height < 1e-3 / 16);  // in the contact layer (its centre sits at dx/2)
 }
 
-// The front's direction, not the first particle (which at R/dx = 8 froze beyond the contact line).
-// Passes here (R/dx = 8: inner / outer medians 0.178 / 0.144 s), so it guards the order; known to fail
-// at finer resolution (the next test, which alone keeps [!mayfail]): a contact-layer particle freezes in a time that goes
-// with its own height above the wall, which the impact leaves between 0.5 and 1 spacing (correlation
-// 0.85-0.90 at R/dx = 8-20), and about as dx^2, long before the liquid above it is felt (h^2 / alpha of
-// water: 0.25 s for the 3 spacings at the edge, R/dx = 16). At equal height (a fit of log t on log z and
-// x) log t changes by -0.19 / -0.02 / +0.03 / +0.20 from the axis to the contact line at R/dx = 8 / 12 /
-// 16 / 20: only the coarsest lattice, whose bottom layer takes as long to freeze as heat takes to cross
-// the edge, freezes from the edge.
+// The front's direction, not the first particle: the median freezing time of the bottom band, R_d / 8 =
+// 125 um deep, in its inner and outer half. Measured 0.0390 / 0.0317 s (inner / outer) at the paper's
+// sizes. A band of fixed depth, because a single layer of particles freezes in a time that goes with its
+// own height above the wall and about as dx^2, long before the liquid above is felt (correlation with
+// height 0.85-0.90 at R/dx = 8-20): with the band one particle deep the order was noise at R/dx >= 12.
+// The order needs the lamella on the wall: with the paper's switch, which lifts the liquid sliding on the
+// wall (Model decisions), the band froze from the middle at 12 / 16 / 20 (0.0679 / 0.0903, 0.0452 /
+// 0.0505, 0.0393 / 0.0489 s) and only R/dx = 8 from the edge (0.178 / 0.144).
 TEST_CASE("Chen et al.: in the bottom layer freezing runs from the edge to the middle", "[acceptance][paper]") {
   const Outcome& r = chen();
-  INFO("median freezing time of the contact layer's inner half " << r.bottom_inner_median << " s, of its outer half "
-                                                                 << r.bottom_outer_median << " s");
+  INFO("median freezing time of the bottom band's inner half " << r.bottom_inner_median << " s, of its outer half "
+                                                               << r.bottom_outer_median << " s");
   REQUIRE(std::isfinite(r.bottom_inner_median));
   CHECK(r.bottom_outer_median < r.bottom_inner_median);
 }
 
-// The same at finer resolution, hidden (30 s): measured inner / outer medians 0.059 / 0.053 s at
-// R/dx = 12, 0.030 / 0.034 s at 16 (the paper's particle size), 0.022 / 0.030 s at 20.
-TEST_CASE("Chen et al.: freezing from the edge at the paper's resolution", "[.][acceptance][paper][resolution][!mayfail]") {
-  for (int cells : {12, 16, 20}) {
+// The same at other resolutions, hidden (30 s): measured inner / outer medians 0.134 / 0.101 s at
+// R/dx = 8, 0.0577 / 0.0456 at 12, 0.0274 / 0.0245 at 20.
+TEST_CASE("Chen et al.: freezing from the edge at every resolution", "[.][acceptance][paper][resolution]") {
+  for (int cells : {8, 12, 20}) {
     const Outcome r = chen_at(cells);
     INFO("R/dx = " << cells << ": median freezing time of the inner half " << r.bottom_inner_median
                    << " s, of the outer half " << r.bottom_outer_median << " s");
@@ -249,6 +254,8 @@ TEST_CASE("Chen et al.: freezing from the edge at the paper's resolution", "[.][
   }
 }
 
+// Measured 0.743 s at We 60 against 0.807 s at 240 (R/dx = 20: 0.468 / 0.476 / 0.486 / 0.489 / 0.492 / 0.493 s
+// at We 60 / 90 / 120 / 160 / 200 / 240, rising at every step; with the paper's switch it dipped at 160 and 240).
 TEST_CASE("Weber sweep: icing time rises with We", "[acceptance][paper]") {
   const Outcome low = run(weber_case(60.0, 2.0, 8)), high = run(weber_case(240.0, 2.0, 8));
   INFO("icing time at We 60 " << low.icing_time << " s, at We 240 " << high.icing_time << " s");

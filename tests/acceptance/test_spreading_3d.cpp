@@ -50,9 +50,10 @@ SpreadingCorrelations correlations(double speed) {
 }
 }  // namespace
 
-// Measured at R/dx = 8 with the study's one sound speed (8.4 min for the three tests on 2 threads): 2.151 /
-// 2.520 / 2.586 / 2.954 at 1 / 1.4 / 1.7 / 2 m/s. With each run at 20 U it fell from 1.7 to 2 m/s (2.678 /
-// 3.115 / 3.176 / 2.954). At 2 m/s the lamella is about 1.2 spacings thick at its maximum.
+// Measured at R/dx = 8 with the study's one sound speed and symmetric wall viscosity (14.5 min for the
+// three tests on 2 threads): 2.294 / 2.909 / 3.200 / 3.505 at 1 / 1.4 / 1.7 / 2 m/s (the paper's switch:
+// 2.151 / 2.520 / 2.586 / 2.954). With each run at 20 U it fell from 1.7 to 2 m/s (2.678 / 3.115 / 3.176 /
+// 2.954). At 2 m/s the lamella is about 1.2 spacings thick at its maximum.
 TEST_CASE("3-D Hu impact: the first spreading maximum rises with impact speed", "[.][3d][acceptance]") {
   const auto& b = maxima();
   for (std::size_t k = 1; k < b.size(); ++k) {
@@ -62,10 +63,10 @@ TEST_CASE("3-D Hu impact: the first spreading maximum rises with impact speed", 
 }
 
 // Between the lowest and the highest of the correlations (their spread is the uncertainty of the
-// reference: 2.21-3.33 at 1 m/s, 3.12-4.06 at 2 m/s). Measured: 2.5 / 3.4 / 10.1 / 5.3 % below the lowest
-// (Clanet) at 1 / 1.4 / 1.7 / 2 m/s; with each run at 20 U inside at 1-1.7 m/s, the friction of the
-// artificial viscosity being lower there (README, Model decisions: sound speed).
-TEST_CASE("3-D Hu impact: the first spreading maximum lies within the correlations' spread", "[.][3d][acceptance][!mayfail]") {
+// reference: 2.21-3.33 at 1 m/s, 3.12-4.06 at 2 m/s). Measured: inside at every speed, 4.0 / 11.4 / 11.2 /
+// 12.3 % above the lowest of them; with the paper's switch 2.5 / 3.4 / 10.1 / 5.3 % below it. R/dx = 8 does
+// not resolve the lamella (README), so this is a check of the trend's size, not a converged figure.
+TEST_CASE("3-D Hu impact: the first spreading maximum lies within the correlations' spread", "[.][3d][acceptance]") {
   const auto& b = maxima();
   for (std::size_t k = 0; k < b.size(); ++k) {
     const SpreadingCorrelations r = correlations(speeds()[k]);

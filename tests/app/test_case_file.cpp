@@ -87,8 +87,8 @@ TEST_CASE("particle shifting is read from [numerics]", "[case-file]") {
   CHECK(parse("").surface_force == SurfaceForce::shepard);
   CHECK(parse("[numerics]\ndensity_diffusion = \"antuono\"\n").density_diffusion == DensityDiffusionForm::antuono);
   CHECK(parse("").density_diffusion == DensityDiffusionForm::molteni_colagrossi);
-  CHECK(parse("[numerics]\nwall_viscosity = \"symmetric\"\n").wall_viscosity == WallViscosity::symmetric);
-  CHECK(parse("").wall_viscosity == WallViscosity::approaching_only);
+  CHECK(parse("[numerics]\nwall_viscosity = \"approaching_only\"\n").wall_viscosity == WallViscosity::approaching_only);
+  CHECK(parse("").wall_viscosity == WallViscosity::symmetric);  // the studies' (hu_case)
   CHECK_THAT(error_of("[numerics]\nwall_viscosity = \"both\"\n"), ContainsSubstring("wall_viscosity"));
 }
 
