@@ -53,6 +53,12 @@ std::vector<Verification> run_verification(const std::string& name, double scale
     if (name.size() < suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
     if (auto v = surface_cases(name.substr(0, name.size() - suffix.size()), f, cells); !v.empty()) return v;
   }
+  // the same drops run three times as long: the angle at 120 deg does not hold (README, Limitations)
+  if (name == "contact-angle-long") {
+    std::vector<Verification> v;
+    for (double theta : {60.0, 90.0, 120.0}) v.push_back(verify_contact_angle({.cells = cells(20), .theta_deg = theta, .t_end = 36e-3, .judged = false}));
+    return v;
+  }
   if (name == "film-at-rest") return {verify_film_at_rest({.layers = 2}), verify_film_at_rest({.layers = 4})};
   if (name == "momentum")
     return {verify_momentum({.cells = cells(15)}), verify_momentum({.cells = cells(15), .surface_tension = true}),

@@ -104,6 +104,15 @@ TEST_CASE("a drop on the wall settles to the requested static contact angle", "[
   for (const auto& v : run_verification("contact-angle")) check(v);
 }
 
+// The same drops run three times as long (hidden, 63 s on 2 threads). Known to fail (session 29): the
+// angles drift toward 90 deg, measured 64.6 / 88.9 / 106.7 deg over 18-36 ms for 60 / 90 / 120.
+TEST_CASE("the static contact angle holds to 36 ms", "[.][fluid][verification][!mayfail]") {
+  for (const auto& v : run_verification("contact-angle-long")) {
+    INFO(v.describe());
+    CHECK(v.error <= v.tolerance);
+  }
+}
+
 // The film's end is pulled in by sigma (1 - cos theta) at every angle. Measured (16 x 80 spacings):
 // 2.02 / 1.26 / 1.00 times that at 60 / 90 / 120 degrees; the 60 and 90 degree cases are known to fail.
 TEST_CASE("the surface force on a film's end is sigma (cos theta - 1) at 120 degrees", "[fluid][verification][wetting]") {
