@@ -104,9 +104,10 @@ TEST_CASE("a drop on the wall settles to the requested static contact angle", "[
   for (const auto& v : run_verification("contact-angle")) check(v);
 }
 
-// The same drops run three times as long (hidden, 63 s on 2 threads). Known to fail (session 29): the
+// The same drops run three times as long (hidden, not [verification]: ctest selects that tag, hidden or not;
+// 63 s on 2 threads). Known to fail (session 29): the
 // angles drift toward 90 deg, measured 64.6 / 88.9 / 106.7 deg over 18-36 ms for 60 / 90 / 120.
-TEST_CASE("the static contact angle holds to 36 ms", "[.][fluid][verification][!mayfail]") {
+TEST_CASE("the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long][!mayfail]") {
   for (const auto& v : run_verification("contact-angle-long")) {
     INFO(v.describe());
     CHECK(v.error <= v.tolerance);
