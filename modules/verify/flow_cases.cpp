@@ -66,15 +66,13 @@ Verification verify_contact_angle(const ContactAngleParams& p) {
     failure = std::string("; the run became unstable: ") + e.what();
   }
   const double measured = failure.empty() && n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
-  const bool paper = p.wetting == WettingModel::paper, judged = p.judged && !paper;
-  return {std::string(paper ? "contact-angle-paper-" : "contact-angle-") + fmt_num(p.theta_deg) + form_suffix(p.surface_force) +
-              (p.judged || paper ? "" : "-long"),
+  const bool paper = p.wetting == WettingModel::paper;
+  return {std::string(paper ? "contact-angle-paper-" : "contact-angle-") + fmt_num(p.theta_deg) + form_suffix(p.surface_force),
           "static contact angle from cap height and base, deg", measured,
           p.theta_deg, std::abs(measured - p.theta_deg), 10.0,
           "R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) + ", no gravity, from a 90-degree cap, mean over the last half of " +
-              fmt_num(p.t_end) + " s (error in degrees)" + (paper ? "; the paper's wetting rule: reported, not judged" : "") +
-              (judged || paper ? "" : " (reported, not judged)") + failure,
-          judged};
+              fmt_num(p.t_end) + " s (error in degrees)" + (paper ? "; the paper's wetting rule: reported, not judged" : "") + failure,
+          !paper};
 }
 
 // Without surface tension every momentum term is antisymmetric in i, j: momentum is conserved to

@@ -56,7 +56,12 @@ std::vector<Verification> run_verification(const std::string& name, double scale
   // the same drops run three times as long: the angle at 120 deg does not hold (README, Limitations)
   if (name == "contact-angle-long") {
     std::vector<Verification> v;
-    for (double theta : {60.0, 90.0, 120.0}) v.push_back(verify_contact_angle({.cells = cells(20), .theta_deg = theta, .t_end = 36e-3, .judged = false}));
+    for (double theta : {60.0, 90.0, 120.0}) {
+      v.push_back(verify_contact_angle({.cells = cells(20), .theta_deg = theta, .t_end = 36e-3}));
+      v.back().name += "-long";
+      v.back().note += " (reported, not judged)";
+      v.back().judged = false;
+    }
     return v;
   }
   if (name == "film-at-rest") return {verify_film_at_rest({.layers = 2}), verify_film_at_rest({.layers = 4})};

@@ -73,7 +73,6 @@ struct ContactAngleParams {
   double radius = 1e-3; int cells = 20; double theta_deg = 90.0; double t_end = 12e-3;
   WettingModel wetting = WettingModel::contact_angle_normal;
   SurfaceForce surface_force = SurfaceForce::shepard;
-  bool judged = true;  // false: reported (the same drop run on, to see whether the angle holds)
 };
 Verification verify_contact_angle(const ContactAngleParams& = {});
 
