@@ -232,7 +232,7 @@ Verification verify_early_spreading(const EarlySpreadingParams& p) {
 
 Verification verify_time_order(const ConvergenceParams& p) {
   const double R = p.radius, omega = std::sqrt(6.0 * 0.072 / (1000.0 * R * R * R)), A = 0.05 * omega;
-  auto run = [&](double dt) {
+  auto drop = [&](double dt) {
     Case<2> c;
     c.name = "time-order";
     c.dx = R / p.cells;
@@ -243,18 +243,35 @@ Verification verify_time_order(const ConvergenceParams& p) {
     c.model.verlet_euler_every = p.verlet_joins;
     c.bodies = {Body<2>{Ball<2>{Vec<2>::Zero(), R}}};
     c.bodies.front().velocity_field = [A](const Vec<2>& x) { return Vec<2>(A * x[0], -A * x[1]); };
+    return c;
+  };
+  // n steps of t_end / n: counted, since n dt summed step by step may fall short of t_end by a rounding
+  // and take one step more (a step's displacement, 6e-8 m at R/dx = 20, against errors of 1e-9 m)
+  auto run = [&](long n) {
     RunOptions o;
-    o.t_end = p.t_end;
-    o.every = p.t_end;
-    std::vector<Vec<2>> x;
-    for (const auto& s : simulate(c, o)) x.assign(s.x.begin(), s.x.end());
+    o.t_end = 2.0 * p.t_end;
+    o.max_steps = n;
+    const double dt = p.t_end / static_cast<double>(n);
+    std::vector<Vec<2>> x;  // by set-up index: the solver reorders its particles every few hundred steps
+    for (const auto& s : simulate(drop(dt), o)) {
+      x.resize(s.x.size());
+      for (std::size_t i = 0; i < s.x.size(); ++i) x[s.id[i]] = s.x[i];
+    }
     return x;
   };
-  const double dt0 = p.t_end / 20.0;
-  const auto ref = run(dt0 / 8.0);
+  // The stable step (eq. 37 at the start) is reported beside dt: it falls as dx^1.5 (the surface bound),
+  // so at R/dx = 20 dt is 2.6 times it and the Verlet's coarsest run is not yet asymptotic (its finer
+  // pair reads 2.38). At or below the stable step the errors, 1e-9 m and less, sit on a floor of single
+  // particles' jumps (the same 2.5e-9 m against dt/8 and dt/16) and the order scatters from 0.1 to 3.4.
+  double stable = 0.0;
+  for (const auto& s : simulate(drop(0.0), RunOptions{.t_end = p.t_end, .max_steps = 1}))
+    if (s.step == 1) stable = s.dt;
+  constexpr long n0 = 20;
+  const double dt0 = p.t_end / n0;
+  const auto ref = run(8 * n0);
   double e[3];
   for (int k = 0; k < 3; ++k) {
-    const auto x = run(dt0 / std::pow(2.0, k));
+    const auto x = run(n0 << k);
     double worst = 0.0;
     for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, (x[i] - ref[i]).norm());
     e[k] = worst;
@@ -268,7 +285,8 @@ Verification verify_time_order(const ConvergenceParams& p) {
           std::string("observed order of the ") + (verlet ? "Verlet leapfrog" : "predictor-corrector") + " in dt", measured, 2.0,
           std::max(0.0, 2.0 - measured), 0.2,
           (verlet ? "first-order joins every " + std::to_string(p.verlet_joins) + " steps (0: the first only); " : std::string()) +
-          "oscillating drop, R/dx = " + std::to_string(p.cells) + ", dt = " + fmt_num(dt0) + ", /2, /4 against /8; errors " +
+          "oscillating drop, R/dx = " + std::to_string(p.cells) + ", dt = " + fmt_num(dt0) + " (stable step " + fmt_num(stable) +
+              "), /2, /4 against /8; errors " +
               fmt_num(e[0]) + ", " + fmt_num(e[1]) + ", " + fmt_num(e[2]) + " m" + (joins ? " (reported, not judged)" : ""),
           !joins};
 }
