@@ -73,6 +73,8 @@ struct ContactAngleParams {
   double radius = 1e-3; int cells = 20; double theta_deg = 90.0; double t_end = 12e-3;
   WettingModel wetting = WettingModel::contact_angle_normal;
   SurfaceForce surface_force = SurfaceForce::shepard;
+  // the paper's switch is judged; the symmetric form of the paper's studies (hu_case) is reported
+  WallViscosity wall_viscosity = WallViscosity::approaching_only;
 };
 Verification verify_contact_angle(const ContactAngleParams& = {});
 

@@ -113,6 +113,14 @@ TEST_CASE("the static contact angle holds to 36 ms", "[.][fluid][contact-angle-l
     CHECK(v.error <= v.tolerance);
   }
 }
+// With the studies' symmetric wall viscosity the same drops read 65.3 / 89.0 / 111.7 deg: within 10 deg,
+// but the 120-degree cap still swings by 104-119 deg over the last half (README, Limitations).
+TEST_CASE("with the studies' wall viscosity the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long]") {
+  for (const auto& v : run_verification("contact-angle-long-symmetric")) {
+    INFO(v.describe());
+    CHECK(v.error <= v.tolerance);
+  }
+}
 
 // The film's end is pulled in by sigma (1 - cos theta) at every angle. Measured (16 x 80 spacings):
 // 2.02 / 1.26 / 1.00 times that at 60 / 90 / 120 degrees; the 60 and 90 degree cases are known to fail.
