@@ -114,7 +114,8 @@ TEST_CASE("the static contact angle holds to 36 ms", "[.][fluid][contact-angle-l
   }
 }
 // With the studies' symmetric wall viscosity the same drops read 65.3 / 89.0 / 111.7 deg: within 10 deg,
-// but the 120-degree cap still swings by 104-119 deg over the last half (README, Limitations).
+// but the 120-degree cap still swings by 104-119 deg over the last half, and the swing is chaotic (a
+// halved time step moves the switch's mean by 2 deg): a margin of 1.7 deg (README, Limitations).
 TEST_CASE("with the studies' wall viscosity the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long]") {
   for (const auto& v : run_verification("contact-angle-long-symmetric")) {
     INFO(v.describe());
