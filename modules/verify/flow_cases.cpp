@@ -267,8 +267,8 @@ Verification verify_time_order(const ConvergenceParams& p) {
   double stable = 0.0;
   for (const auto& s : simulate(drop(0.0), RunOptions{.t_end = p.t_end, .max_steps = 1}))
     if (s.step == 1) stable = s.dt;
-  constexpr long n0 = 20;
-  const double dt0 = p.t_end / n0;
+  const long n0 = p.steps;
+  const double dt0 = p.t_end / static_cast<double>(n0);
   const auto ref = run(8 * n0);
   double e[3];
   for (int k = 0; k < 3; ++k) {

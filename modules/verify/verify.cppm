@@ -119,6 +119,7 @@ Verification verify_early_spreading(const EarlySpreadingParams& = {});
 struct ConvergenceParams {
   double radius = 1e-3; int cells = 10; double t_end = 2e-4;
   Integrator integrator = Integrator::predictor_corrector; long verlet_joins = 0;
+  long steps = 20;  // of the coarsest run
 };
 Verification verify_time_order(const ConvergenceParams& = {});
 
