@@ -3,6 +3,7 @@
 module;
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 module rime.verify;
@@ -179,32 +180,56 @@ std::vector<Verification> verify_surface_band(const SurfaceBandParams& p) {
           row("roughness", "rms scatter of the outline in spacings (surface_roughness)", roughness, 0.0)};
 }
 
-// The mode is started from the circle with its velocity field v = eps omega (x, -y), so that
-// r(t) = R (1 + eps sin(omega t) cos 2 theta); the period is read off the zero crossings of Ixx - Iyy.
-Verification verify_oscillation(const OscillationParams& p) {
+namespace {
+// Ixx - Iyy of a drop started from the circle with the mode's velocity field v = eps omega (x, -y), so that
+// r(t) = R (1 + eps sin(omega t) cos 2 theta), sampled 200 times a period.
+struct Ringing { double period; std::vector<double> t, d; };
+Ringing ring_mode_2(const OscillationParams& p) {
   Case<2> c = free_drop("oscillation", p.radius, p.cells);
   c.model.surface_force = p.surface_force;
   const double R = p.radius, rho = c.materials[0].rho;
   const double omega = std::sqrt(6.0 * c.sigma / (rho * R * R * R));
-  const double period = 2.0 * pi / omega;
+  Ringing r{2.0 * pi / omega, {}, {}};
   const double A = p.eps * omega;
   c.bodies.front().velocity_field = [A](const Vec<2>& x) { return Vec<2>(A * x[0], -A * x[1]); };
   RunOptions o;
-  o.t_end = p.periods * period;
-  o.every = period / 200.0;
-  std::vector<double> crossings;
-  double t_prev = 0.0, d_prev = 0.0;
+  o.t_end = p.periods * r.period;
+  o.every = r.period / 200.0;
   for (const auto& s : simulate(c, o)) {
     double d = 0.0;
     for (std::size_t i = 0; i < s.x.size(); ++i) d += s.x[i][0] * s.x[i][0] - s.x[i][1] * s.x[i][1];
-    if (s.t > 0.1 * period && d_prev * d < 0.0) crossings.push_back(t_prev + (s.t - t_prev) * d_prev / (d_prev - d));
-    t_prev = s.t;
-    d_prev = d;
+    r.t.push_back(s.t);
+    r.d.push_back(d);
   }
+  return r;
+}
+std::string describe(const OscillationParams& p) {
+  return "R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) + ", eps = " + fmt_num(p.eps);
+}
+}  // namespace
+
+// The period is read off the zero crossings of Ixx - Iyy.
+Verification verify_oscillation(const OscillationParams& p) {
+  const Ringing r = ring_mode_2(p);
+  std::vector<double> crossings;
+  for (std::size_t k = 1; k < r.t.size(); ++k)
+    if (r.t[k] > 0.1 * r.period && r.d[k - 1] * r.d[k] < 0.0)
+      crossings.push_back(r.t[k - 1] + (r.t[k] - r.t[k - 1]) * r.d[k - 1] / (r.d[k - 1] - r.d[k]));
   const double measured = crossings.size() >= 2 ? 2.0 * (crossings[1] - crossings[0]) : 0.0;
-  return {"oscillation" + form_suffix(p.surface_force), "mode-2 period, s", measured, period, std::abs(measured - period) / period, 0.05,
-          "R = " + std::to_string(R) + " m, R/dx = " + std::to_string(p.cells) + ", eps = " + std::to_string(p.eps) +
-              ", " + std::to_string(crossings.size()) + " zero crossings of Ixx - Iyy"};
+  return {"oscillation" + form_suffix(p.surface_force), "mode-2 period, s", measured, r.period, std::abs(measured - r.period) / r.period, 0.05,
+          describe(p) + ", " + std::to_string(crossings.size()) + " zero crossings of Ixx - Iyy"};
+}
+
+Verification verify_oscillation_damping(const OscillationParams& p) {
+  const Ringing r = ring_mode_2(p);
+  double first = 0.0, last = 0.0;
+  for (std::size_t k = 0; k < r.t.size(); ++k) {
+    if (r.t[k] <= 0.5 * r.period) first = std::max(first, std::abs(r.d[k]));  // the first swing peaks at T/4
+    if (r.t[k] >= (p.periods - 1.0) * r.period) last = std::max(last, std::abs(r.d[k]));
+  }
+  const double ratio = first > 0.0 ? last / first : std::numeric_limits<double>::quiet_NaN();
+  return {"oscillation-damping" + form_suffix(p.surface_force), "largest |Ixx - Iyy| over the last period / the first swing's", ratio, 1.0,
+          std::max(0.0, ratio - 1.0), 0.05, describe(p) + ", " + fmt_num(p.periods) + " periods, water's viscosity: an unforced drop cannot gain amplitude"};
 }
 
 }  // namespace rime

@@ -22,6 +22,7 @@ std::vector<Verification> surface_cases(const std::string& base, SurfaceForce f,
     return {verify_laplace({.radius = 1e-3, .cells = cells(20), .surface_force = f}),
             verify_laplace({.radius = 1.3e-3, .cells = cells(20), .surface_force = f})};
   if (base == "oscillation") return {verify_oscillation({.cells = cells(30), .surface_force = f})};
+  if (base == "oscillation-damping") return {verify_oscillation_damping({.cells = cells(30), .periods = 3.0, .surface_force = f})};
   if (base == "contact-angle") {
     std::vector<Verification> v;
     for (double theta : {60.0, 90.0, 120.0}) v.push_back(verify_contact_angle({.cells = cells(20), .theta_deg = theta, .surface_force = f}));

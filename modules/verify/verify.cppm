@@ -67,6 +67,10 @@ double surface_roughness(const std::vector<Vec<2>>& x, const Vec<2>& centre, dou
 // 3. Mode-2 oscillation of a 2-D drop, r = R (1 + eps cos 2 theta): period 2 pi / omega, omega^2 = 6 sigma/(rho R^3).
 struct OscillationParams { double radius = 1e-3; int cells = 20; double eps = 0.05; double periods = 1.25; SurfaceForce surface_force = SurfaceForce::shepard; };
 Verification verify_oscillation(const OscillationParams& = {});
+// 3b. The same mode left to ring for `periods` (3 by the registry): an unforced drop cannot gain amplitude.
+// Measured: the largest |Ixx - Iyy| over the last period over the first swing's; it must not pass 1 by more
+// than the reading's 5 % (2-D viscous theory, 4 nu / R^2 with water's and the artificial viscosity, has it fall to about 0.8).
+Verification verify_oscillation_damping(const OscillationParams& = {});
 
 // 4. A drop on the wall without gravity settles to the requested static contact angle.
 struct ContactAngleParams {

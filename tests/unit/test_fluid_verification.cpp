@@ -98,6 +98,18 @@ TEST_CASE("a mode-2 drop oscillation has the period 2 pi sqrt(rho R^3 / 6 sigma)
   for (const auto& v : run_verification("oscillation")) check(v);
 }
 
+// The mode-2 drop left to ring for three periods (R/dx = 30, water's viscosity). The default closure's
+// weight 2 |n_i| pumps it: the amplitude grows to 1.89 times the first swing's (1.92 with every time-step
+// coefficient halved, so not the integrator; 1.13 with 20 times water's viscosity, where 2-D viscous
+// theory has it fall to a ninth). R/dx = 15 / 60: 1.27 / 1.84. Along the colour normal (weight |s_i|) 0.97.
+// Hidden: 40 s on 2 threads; the default fails.
+TEST_CASE("a free drop's mode-2 oscillation does not grow", "[.][fluid][oscillation-damping][!mayfail]") {
+  for (const auto& v : run_verification("oscillation-damping")) check(v);
+}
+TEST_CASE("along the colour normal a free drop's mode-2 oscillation does not grow", "[fluid][verification][surface]") {
+  for (const auto& v : run_verification("oscillation-damping-consistent-normal")) check(v);
+}
+
 // The default wetting model (contact-angle normals); the paper's rule is reported alongside, not judged:
 // with it a resting drop lifts off the wall.
 TEST_CASE("a drop on the wall settles to the requested static contact angle", "[fluid][verification]") {
