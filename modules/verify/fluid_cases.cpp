@@ -229,7 +229,7 @@ Verification verify_oscillation_damping(const OscillationParams& p) {
   }
   const double ratio = first > 0.0 ? last / first : std::numeric_limits<double>::quiet_NaN();
   return {"oscillation-damping" + form_suffix(p.surface_force), "largest |Ixx - Iyy| over the last period / the first swing's", ratio, 1.0,
-          std::max(0.0, ratio - 1.0), 0.05, describe(p) + ", " + fmt_num(p.periods) + " periods, water's viscosity: an unforced drop cannot gain amplitude"};
+          std::isfinite(ratio) ? std::max(0.0, ratio - 1.0) : ratio, 0.05, describe(p) + ", " + fmt_num(p.periods) + " periods, water's viscosity: an unforced drop cannot gain amplitude"};
 }
 
 }  // namespace rime
