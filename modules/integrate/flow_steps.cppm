@@ -31,9 +31,9 @@ template <int D> void Solver<D>::advance(double dt, bool flow) {
 }
 
 // Both integrators: reorder when due, choose dt, keep the step's start for undo_step ...
-template <int D> void Solver<D>::begin_flow_step() {
+template <int D> void Solver<D>::begin_flow_step(double t_stop) {
   if (S_.options.reorder_every > 0 && n_ >= next_reorder_) reorder_by_cell();
-  dt_ = S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.min();
+  choose_dt(S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.min(), t_stop);
   x0_ = P_.x; v0_ = P_.v; rho0_ = P_.rho; e0_ = P_.e; kind0_ = P_.kind;
   last_step_flow_ = true;
 }
@@ -42,14 +42,13 @@ template <int D> void Solver<D>::end_flow_step() {
   heat_to_held_ += dt_ * heat_rate_to_held_;
   thermo_update();
   freeze_solidified(P_);
-  t_ += dt_;
-  ++n_;
+  finish_time_step();
   evaluate(true);
 }
 
-template <int D> void Solver<D>::step() {
-  if (S_.options.integrator == Integrator::verlet) return step_verlet();
-  begin_flow_step();
+template <int D> void Solver<D>::step(double t_stop) {
+  if (S_.options.integrator == Integrator::verlet) return step_verlet(t_stop);
+  begin_flow_step(t_stop);
   advance(0.5 * dt_, true);  // eq. 35
   thermo_update();
   evaluate(true);
@@ -61,11 +60,11 @@ template <int D> void Solver<D>::step() {
 // on the first step, after an undo and every verlet_euler_every steps, v and rho step from q^n with dt
 // instead, which joins the leapfrog's two chains. The enthalpy takes the forward Euler step
 // e^{n+1} = e^n + dt de^n, so its pairwise fluxes still cancel and the heat booked to held particles is exact.
-template <int D> void Solver<D>::step_verlet() {
+template <int D> void Solver<D>::step_verlet(double t_stop) {
   const std::size_t N = P_.size();
   const long every = S_.options.verlet_euler_every;
   const bool euler = v_previous_.size() != N || (every > 0 && n_ % every == 0);
-  begin_flow_step();
+  begin_flow_step(t_stop);
   v_previous_.resize(N); rho_previous_.resize(N);
   {
     const Stopwatch watch(times_.update);

@@ -29,8 +29,8 @@ template <int D> void Solver<D>::undo_step() {
   evaluate(last_step_flow_);
 }
 
-template <int D> void Solver<D>::step_heat_only() {
-  dt_ = S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.heat;
+template <int D> void Solver<D>::step_heat_only(double t_stop) {
+  choose_dt(S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.heat, t_stop);
   e0_ = P_.e; kind0_ = P_.kind;
   last_step_flow_ = false;
   advance(0.5 * dt_, false);
@@ -40,8 +40,7 @@ template <int D> void Solver<D>::step_heat_only() {
   heat_to_held_ += dt_ * heat_rate_to_held_;
   thermo_update();
   freeze_solidified(P_);
-  t_ += dt_;
-  ++n_;
+  finish_time_step();
   evaluate(false);
 }
 

@@ -6,6 +6,7 @@ module;
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <tuple>
 #include <type_traits>
@@ -57,8 +58,11 @@ public:
   Solver(const Solver&) = delete;             // holds a reference into its own setup
   Solver& operator=(const Solver&) = delete;
 
-  void step();             // flow and heat, by the options' integrator
-  void step_heat_only();   // particles held in place, heat conduction and freezing only
+  // Both step no further than t_stop: the step that would pass it ends on it, and the one before takes
+  // half the rest when the last would otherwise be a sliver (under half a stable step).
+  void step(double t_stop = std::numeric_limits<double>::infinity());  // flow and heat, by the options' integrator
+  // particles held in place, heat conduction and freezing only
+  void step_heat_only(double t_stop = std::numeric_limits<double>::infinity());
   // The same with backward Euler (backward_euler_enthalpy): the step is chosen for accuracy by
   // the options' bounds on the change of liquid fraction and temperature, and may be rejected and halved.
   void step_heat_implicit(const ImplicitHeatOptions& options);
@@ -123,8 +127,18 @@ private:
     search_.set_fixed(std::move(fixed));
   }
   void advance(double dt, bool flow);
-  void step_verlet();
-  void begin_flow_step();
+  void step_verlet(double t_stop);
+  // dt_ from the stable step `bound`, shortened to land on t_stop
+  void choose_dt(double bound, double t_stop) {
+    const double left = t_stop - t_;
+    stop_ = left <= bound ? t_stop : std::numeric_limits<double>::quiet_NaN();
+    dt_ = left <= bound ? left : left < 2.0 * bound ? 0.5 * left : bound;
+  }
+  void finish_time_step() {  // t_ lands on t_stop exactly: a rounding sliver would be a step of its own
+    t_ = std::isnan(stop_) ? t_ + dt_ : stop_;
+    ++n_;
+  }
+  void begin_flow_step(double t_stop);
   void end_flow_step();
   void wrap_periodic(Vec<D>& x) const {
     for (int a = 0; a < D; ++a)
@@ -156,6 +170,7 @@ private:
   double heat_rate_to_held_ = 0.0, heat_to_held_ = 0.0;
   double t_ = 0.0, dt_ = 0.0;
   double dt_heat_ = 0.0;      // the implicit heat stage's next step, s
+  double stop_ = std::numeric_limits<double>::quiet_NaN();  // the time this step lands on, if it is shortened to
   long n_ = 0, next_reorder_ = 0;
 };
 

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 // When the heat stage starts: at flow_until, or once the spreading stalls (spreading_hold).
 #include <catch2/catch_test_macros.hpp>
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 import rime;
 
 using namespace rime;
@@ -40,4 +42,30 @@ TEST_CASE("a run whose heat stage reaches t_end ends at t_end", "[stages]") {
   for (const auto& s : simulate(droplet_on_wall<2>(d), o)) { t = s.t; stage = s.stage; }
   CHECK(stage == Stage::heat);
   CHECK(std::abs(t - o.t_end) <= 1e-12 * o.t_end);
+}
+
+// The flow and explicit heat stages take their stable step until the one that would pass t_end, which
+// ends on it; the one before takes half the rest when the last would be a sliver.
+TEST_CASE("the flow and explicit heat stages end on t_end without a sliver step", "[stages]") {
+  const DropletImpact d = hu_case(2.0, 6);
+  for (const bool heat : {false, true}) {
+    RunOptions o = impact_run(d, heat ? 3.1e-4 : 1.03e-4);
+    o.heat_stage = heat;
+    o.heat_scheme = HeatScheme::explicit_midpoint;
+    o.flow_until = 1e-4;
+    std::vector<double> dt;
+    double t = 0.0;
+    Stage stage = Stage::flow;
+    for (const auto& s : simulate(droplet_on_wall<2>(d), o)) {
+      if (s.step > 0) dt.push_back(s.dt);
+      t = s.t; stage = s.stage;
+    }
+    CHECK(stage == (heat ? Stage::heat : Stage::flow));
+    CHECK(t == o.t_end);
+    if (heat) continue;  // the heat stage is a step or two here: its steps are as long as the run
+    REQUIRE(dt.size() > 4);
+    const double stable = *std::min_element(dt.begin(), dt.end() - 2);
+    INFO(dt.size() << " steps, the last two " << dt.end()[-2] << " and " << dt.back() << " s, the stable step " << stable << " s");
+    CHECK(std::min(dt.end()[-2], dt.back()) >= 0.4 * stable);
+  }
 }
