@@ -23,7 +23,7 @@ enum class Stage { flow, heat };
 enum class HeatScheme { explicit_midpoint, implicit };
 
 struct RunOptions {
-  double t_end = 1e-3;                 // s
+  double t_end = 1e-3;                 // s: the last step ends on it
   double every = 0.0;                  // output interval, s (0: every step)
   long every_steps = 0;                // output every n steps as well (0: off)
   long max_steps = std::numeric_limits<long>::max();
