@@ -31,11 +31,12 @@ template <int D> void Solver<D>::advance(double dt, bool flow) {
 }
 
 // Both integrators: reorder when due, choose dt, keep the step's start for undo_step ...
-template <int D> void Solver<D>::begin_flow_step(double t_stop) {
+template <int D> bool Solver<D>::begin_flow_step(double t_stop) {
   if (S_.options.reorder_every > 0 && n_ >= next_reorder_) reorder_by_cell();
-  choose_dt(S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.min(), t_stop);
+  const bool shortened = choose_dt(S_.options.dt_fixed > 0.0 ? S_.options.dt_fixed : bounds_.min(), t_stop);
   x0_ = P_.x; v0_ = P_.v; rho0_ = P_.rho; e0_ = P_.e; kind0_ = P_.kind;
   last_step_flow_ = true;
+  return shortened;
 }
 // ... and, the fields advanced, book the heat into held particles, freeze, evaluate the new state.
 template <int D> void Solver<D>::end_flow_step() {
@@ -57,14 +58,15 @@ template <int D> void Solver<D>::step(double t_stop) {
 }
 
 // x^{n+1} = x^n + dt (v^n + xsph^n) + dt^2/2 a^n, v^{n+1} = v^{n-1} + 2 dt a^n, rho^{n+1} = rho^{n-1} + 2 dt drho^n;
-// on the first step, after an undo and every verlet_euler_every steps, v and rho step from q^n with dt
-// instead, which joins the leapfrog's two chains. The enthalpy takes the forward Euler step
+// on the first step, after an undo, every verlet_euler_every steps and on the steps shortened to land on
+// t_stop (2 dt would not span the chain's two steps there), v and rho step from q^n with dt instead,
+// which joins the leapfrog's two chains. The enthalpy takes the forward Euler step
 // e^{n+1} = e^n + dt de^n, so its pairwise fluxes still cancel and the heat booked to held particles is exact.
 template <int D> void Solver<D>::step_verlet(double t_stop) {
   const std::size_t N = P_.size();
   const long every = S_.options.verlet_euler_every;
-  const bool euler = v_previous_.size() != N || (every > 0 && n_ % every == 0);
-  begin_flow_step(t_stop);
+  const bool shortened = begin_flow_step(t_stop);
+  const bool euler = shortened || v_previous_.size() != N || (every > 0 && n_ % every == 0);
   v_previous_.resize(N); rho_previous_.resize(N);
   {
     const Stopwatch watch(times_.update);

@@ -128,17 +128,20 @@ private:
   }
   void advance(double dt, bool flow);
   void step_verlet(double t_stop);
-  // dt_ from the stable step `bound`, shortened to land on t_stop
-  void choose_dt(double bound, double t_stop) {
+  // dt_ from the stable step `bound`, shortened to land on t_stop; says whether it was shortened. The
+  // 1e-9 lets a run of fixed steps that t_stop divides land in one step whatever the sum's rounding.
+  bool choose_dt(double bound, double t_stop) {
     const double left = t_stop - t_;
-    stop_ = left <= bound ? t_stop : std::numeric_limits<double>::quiet_NaN();
-    dt_ = left <= bound ? left : left < 2.0 * bound ? 0.5 * left : bound;
+    const bool lands = left <= bound * (1.0 + 1e-9);
+    stop_ = lands ? t_stop : std::numeric_limits<double>::quiet_NaN();
+    dt_ = lands ? left : left < 2.0 * bound ? 0.5 * left : bound;
+    return dt_ < bound * (1.0 - 1e-9);
   }
   void finish_time_step() {  // t_ lands on t_stop exactly: a rounding sliver would be a step of its own
     t_ = std::isnan(stop_) ? t_ + dt_ : stop_;
     ++n_;
   }
-  void begin_flow_step(double t_stop);
+  bool begin_flow_step(double t_stop);  // true where dt_ is shortened to land on t_stop
   void end_flow_step();
   void wrap_periodic(Vec<D>& x) const {
     for (int a = 0; a < D; ++a)

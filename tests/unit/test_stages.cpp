@@ -45,27 +45,34 @@ TEST_CASE("a run whose heat stage reaches t_end ends at t_end", "[stages]") {
 }
 
 // The flow and explicit heat stages take their stable step until the one that would pass t_end, which
-// ends on it; the one before takes half the rest when the last would be a sliver.
+// ends on it; the one before takes half the rest when the last would be a sliver. A run of fixed steps
+// that t_end divides ends in exactly that many.
 TEST_CASE("the flow and explicit heat stages end on t_end without a sliver step", "[stages]") {
   const DropletImpact d = hu_case(2.0, 6);
-  for (const bool heat : {false, true}) {
-    RunOptions o = impact_run(d, heat ? 3.1e-4 : 1.03e-4);
-    o.heat_stage = heat;
+  enum class Run { midpoint, verlet, heat, fixed };
+  for (const Run run : {Run::midpoint, Run::verlet, Run::heat, Run::fixed}) {
+    Case<2> c = droplet_on_wall<2>(d);
+    if (run == Run::verlet) c.model.integrator = Integrator::verlet;
+    if (run == Run::fixed) c.model.dt_fixed = 1e-6;
+    RunOptions o = impact_run(d, run == Run::heat ? 3.1e-4 : run == Run::fixed ? 7.7e-5 : 1.03e-4);
+    o.heat_stage = run == Run::heat;
     o.heat_scheme = HeatScheme::explicit_midpoint;
     o.flow_until = 1e-4;
     std::vector<double> dt;
     double t = 0.0;
     Stage stage = Stage::flow;
-    for (const auto& s : simulate(droplet_on_wall<2>(d), o)) {
+    for (const auto& s : simulate(c, o)) {
       if (s.step > 0) dt.push_back(s.dt);
       t = s.t; stage = s.stage;
     }
-    CHECK(stage == (heat ? Stage::heat : Stage::flow));
+    INFO("run " << int(run) << ": " << dt.size() << " steps");
+    CHECK(stage == (run == Run::heat ? Stage::heat : Stage::flow));
     CHECK(t == o.t_end);
-    if (heat) continue;  // the heat stage is a step or two here: its steps are as long as the run
+    if (run == Run::heat) continue;  // the heat stage is a step or two here: its steps are as long as the run
+    if (run == Run::fixed) { CHECK(dt.size() == 77); continue; }
     REQUIRE(dt.size() > 4);
     const double stable = *std::min_element(dt.begin(), dt.end() - 2);
-    INFO(dt.size() << " steps, the last two " << dt.end()[-2] << " and " << dt.back() << " s, the stable step " << stable << " s");
+    INFO("the last two " << dt.end()[-2] << " and " << dt.back() << " s, the stable step " << stable << " s");
     CHECK(std::min(dt.end()[-2], dt.back()) >= 0.4 * stable);
   }
 }
