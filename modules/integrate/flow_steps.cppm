@@ -39,11 +39,11 @@ template <int D> bool Solver<D>::begin_flow_step(double t_stop) {
   return shortened;
 }
 // ... and, the fields advanced, book the heat into held particles, freeze, evaluate the new state.
-template <int D> void Solver<D>::end_flow_step() {
+template <int D> void Solver<D>::end_flow_step(double t_stop) {
   heat_to_held_ += dt_ * heat_rate_to_held_;
   thermo_update();
   freeze_solidified(P_);
-  finish_time_step();
+  finish_time_step(t_stop);
   evaluate(true);
 }
 
@@ -54,7 +54,7 @@ template <int D> void Solver<D>::step(double t_stop) {
   thermo_update();
   evaluate(true);
   advance(dt_, true);  // eq. 36 doubled: q^{n+1} = 2 qbar^{n+1/2} - q^n = q^n + dt rate^{n+1/2}
-  end_flow_step();
+  end_flow_step(t_stop);
 }
 
 // x^{n+1} = x^n + dt (v^n + xsph^n) + dt^2/2 a^n, v^{n+1} = v^{n-1} + 2 dt a^n, rho^{n+1} = rho^{n-1} + 2 dt drho^n;
@@ -84,7 +84,7 @@ template <int D> void Solver<D>::step_verlet(double t_stop) {
       if (heat && !P_.T_held[i]) P_.e[i] = e0_[i] + dt * rates_.de[i];
     });
   }
-  end_flow_step();
+  end_flow_step(t_stop);
 }
 
 // The stable time step of eq. 37 (completed as in the paper notes) from the rates just computed.

@@ -40,19 +40,19 @@ template <int D> void Solver<D>::step_heat_only(double t_stop) {
   heat_to_held_ += dt_ * heat_rate_to_held_;
   thermo_update();
   freeze_solidified(P_);
-  finish_time_step();
+  finish_time_step(t_stop);
   evaluate(false);
 }
 
-template <int D> void Solver<D>::step_heat_implicit(const ImplicitHeatOptions& o) {
-  if (!S_.options.heat) return step_heat_only();
+template <int D> void Solver<D>::step_heat_implicit(const ImplicitHeatOptions& o, double t_stop) {
+  if (!S_.options.heat) return step_heat_only(t_stop);
   if (dt_heat_ <= 0.0) dt_heat_ = bounds_.heat;
   e0_ = P_.e; kind0_ = P_.kind;
   last_step_flow_ = false;
   const std::vector<double> T0 = P_.T, phi0 = P_.phi;
   const bool harmonic = S_.options.interface == InterfaceConductance::harmonic;
   for (int attempt = 0;; ++attempt) {
-    const double dt = std::min(dt_heat_, o.max_dt);
+    const double dt = std::min({dt_heat_, o.max_dt, t_stop - t_});
     const auto started = std::chrono::steady_clock::now();
     const auto mushy = S_.options.mushy_conductivity;
     solve_ = harmonic ? backward_euler_enthalpy<D, HarmonicInterface>(P_, pairs_, S_.materials, lambda_ice_, S_.constants.h, dt, e0_,
@@ -82,8 +82,7 @@ template <int D> void Solver<D>::step_heat_implicit(const ImplicitHeatOptions& o
     thermo_update();
     freeze_solidified(P_);
     dt_ = dt;
-    t_ += dt;
-    ++n_;
+    finish_time_step(t_stop);
     // no evaluate here: the next step's rates come from its own solve, so rates_ keep the fluxes
     // this step used
     const double grow = std::min(o.max_dphi / std::max(dphi, 1e-300), o.max_dT / std::max(dT, 1e-300));

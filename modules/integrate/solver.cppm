@@ -64,8 +64,9 @@ public:
   // particles held in place, heat conduction and freezing only
   void step_heat_only(double t_stop = std::numeric_limits<double>::infinity());
   // The same with backward Euler (backward_euler_enthalpy): the step is chosen for accuracy by
-  // the options' bounds on the change of liquid fraction and temperature, and may be rejected and halved.
-  void step_heat_implicit(const ImplicitHeatOptions& options);
+  // the options' bounds on the change of liquid fraction and temperature, and may be rejected and halved;
+  // it too ends on t_stop where it would pass it.
+  void step_heat_implicit(const ImplicitHeatOptions& options, double t_stop = std::numeric_limits<double>::infinity());
   const ImplicitSolve& last_solve() const { return solve_; }
   const StepTimes& times() const { return times_; }
 
@@ -132,17 +133,18 @@ private:
   // 1e-9 lets a run of fixed steps that t_stop divides land in one step whatever the sum's rounding.
   bool choose_dt(double bound, double t_stop) {
     const double left = t_stop - t_;
-    const bool lands = left <= bound * (1.0 + 1e-9);
-    stop_ = lands ? t_stop : std::numeric_limits<double>::quiet_NaN();
-    dt_ = lands ? left : left < 2.0 * bound ? 0.5 * left : bound;
+    dt_ = left <= bound * (1.0 + 1e-9) ? left : left < 2.0 * bound ? 0.5 * left : bound;
     return dt_ < bound * (1.0 - 1e-9);
   }
-  void finish_time_step() {  // t_ lands on t_stop exactly: a rounding sliver would be a step of its own
-    t_ = std::isnan(stop_) ? t_ + dt_ : stop_;
+  // t_ += dt_, onto t_stop exactly where the step was cut to land there: a rounding sliver left over would
+  // be a step of its own (a step that does not land leaves at least half a step)
+  void finish_time_step(double t_stop) {
+    t_ += dt_;
+    if (std::abs(t_stop - t_) <= 1e-9 * dt_) t_ = t_stop;
     ++n_;
   }
   bool begin_flow_step(double t_stop);  // true where dt_ is shortened to land on t_stop
-  void end_flow_step();
+  void end_flow_step(double t_stop);
   void wrap_periodic(Vec<D>& x) const {
     for (int a = 0; a < D; ++a)
       if (S_.period[a] > 0.0) x[a] -= S_.period[a] * std::floor((x[a] - S_.origin[a]) / S_.period[a]);
@@ -173,7 +175,6 @@ private:
   double heat_rate_to_held_ = 0.0, heat_to_held_ = 0.0;
   double t_ = 0.0, dt_ = 0.0;
   double dt_heat_ = 0.0;      // the implicit heat stage's next step, s
-  double stop_ = std::numeric_limits<double>::quiet_NaN();  // the time this step lands on, if it is shortened to
   long n_ = 0, next_reorder_ = 0;
 };
 

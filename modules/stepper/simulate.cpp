@@ -117,11 +117,7 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
       if (any_wall) st.detached = detached_particles(solver);
     }
     if (st.stage == Stage::flow) solver.step(o.t_end);
-    else if (o.heat_scheme == HeatScheme::implicit) {
-      ImplicitHeatOptions heat = o.implicit;  // its steps reach 10 ms: the last one ends at t_end
-      heat.max_dt = std::min(heat.max_dt, o.t_end - solver.time());
-      solver.step_heat_implicit(heat);
-    }
+    else if (o.heat_scheme == HeatScheme::implicit) solver.step_heat_implicit(o.implicit, o.t_end);
     else solver.step_heat_only(o.t_end);
     if (st.dt_first == 0.0) st.dt_first = solver.dt();
     std::string failure;  // co_yield may not appear in a handler

@@ -41,7 +41,7 @@ TEST_CASE("a run whose heat stage reaches t_end ends at t_end", "[stages]") {
   Stage stage = Stage::flow;
   for (const auto& s : simulate(droplet_on_wall<2>(d), o)) { t = s.t; stage = s.stage; }
   CHECK(stage == Stage::heat);
-  CHECK(std::abs(t - o.t_end) <= 1e-12 * o.t_end);
+  CHECK(t == o.t_end);
 }
 
 // The flow and explicit heat stages take their stable step until the one that would pass t_end, which
