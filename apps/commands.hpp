@@ -36,6 +36,7 @@ struct RunArgs {
   int artificial_viscosity_resolution = 0;  // > 0: alpha is that at this R/dx and goes with R/dx (DropletImpact)
   double particle_shifting = -1.0;  // >= 0: A of ParticleShifting (else the case's, 0 for the presets)
   int particle_shifting_resolution = 0;  // > 0: A is that at this R/dx and goes with R/dx (DropletImpact)
+  int contact_angle_rows = 0;       // > 0: DropletImpact::contact_angle_rows (else the case's, 1)
   long checkpoint_steps = 0;        // > 0: a checkpoint every this many steps
   double checkpoint_seconds = 60.0; // > 0: a checkpoint every this many seconds of wall time
   std::string resume;               // non-empty: continue the run whose checkpoint is in this directory

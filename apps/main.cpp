@@ -58,6 +58,9 @@ void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
   c->add_option("--particle-shifting-resolution", r.particle_shifting_resolution,
                 "A is --particle-shifting's at this R/dx and goes with R/dx, holding its diffusivity A h |v| (README)")
       ->check(CLI::Range(4, 400));
+  c->add_option("--contact-angle-rows", r.contact_angle_rows,
+                "liquid rows next to the wall whose normals take the contact angle: 1 (default) | 2 (holds angles above 90 deg at rest; README)")
+      ->check(CLI::Range(1, 2));
 }
 
 // The command line of a run, as saved in its checkpoint, parsed again to rebuild its case.
@@ -92,7 +95,7 @@ int main(int argc, char** argv) {
 
   rime::app::VerifyArgs verify;
   auto* v = app.add_subcommand("verify", "run the verification cases against theory and experiment");
-  v->add_option("names", verify.names, "cases to run (default: all but early-spreading-3d, contact-angle-long[-symmetric], oscillation-damping and the *-consistent and *-consistent-normal ones)");
+  v->add_option("names", verify.names, "cases to run (default: all but early-spreading-3d, contact-angle-long[-symmetric|-two-rows], oscillation-damping and the *-consistent and *-consistent-normal ones)");
   v->add_option("--scale", verify.scale, "resolution multiplier")->check(CLI::Range(0.25, 16.0));
   v->add_option("--data", verify.data_dir, "reference data directory")->check(CLI::ExistingDirectory);
 

@@ -22,6 +22,9 @@ struct DropletImpact {
   double wall_temperature = -25.0;  // C
   WallModel wall_model = WallModel::isothermal;
   double contact_angle_deg = 60.0;  // the paper's Chen case
+  // the liquid rows next to the wall whose normals take the contact angle (ModelOptions::near_wall_cover):
+  // 1, the default; 2 holds a 120-degree cap at rest but lets a thin lamella's tip run (README)
+  int contact_angle_rows = 1;
   double sigma = 0.072;             // N/m
   double viscosity = 1.0e-3;        // mu of the liquid, Pa s
   double sound_speed = 0.0;         // m/s; 0: the default rule (default_sound_speed)
@@ -91,6 +94,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
           d.particle_shifting_cells, "[0, 400] (0: A at every resolution)");
   require(particle_shifting_A(d) <= 6.0, "particle shifting A at this resolution", particle_shifting_A(d),
           "<= 6 (fewer cells, or a smaller A at particle_shifting_resolution)");
+  require(d.contact_angle_rows == 1 || d.contact_angle_rows == 2, "contact-angle rows", d.contact_angle_rows, "1 or 2");
   require(d.ice.alpha0 > 0.0 && d.ice.alpha0 <= 10.0, "ice correction alpha_0", d.ice.alpha0, "(0, 10]");
   require(d.ice.X >= 0.0 && d.ice.X <= 1.0, "ice correction influence factor X", d.ice.X, "[0, 1]");
   Case<D> c;
@@ -123,6 +127,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   c.model.surface_force = d.surface_force;
   c.model.density_diffusion = d.density_diffusion;
   c.model.wall_viscosity = d.wall_viscosity;
+  c.model.near_wall_cover = wall_cover_of_rows(d.contact_angle_rows);
   return c;
 }
 

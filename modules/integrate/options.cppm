@@ -15,6 +15,9 @@ enum class InterfaceConductance { harmonic, arithmetic };
 // paper: wall colour from eq. 18/24; contact_angle_normal: wall counts as liquid, normals at the wall
 // turned to the contact angle (ContactAngleNormal).
 enum class WettingModel { paper, contact_angle_normal };
+// The wall's Shepard sum sum_w V_w W_iw above which a liquid particle counts as next to the wall, for
+// the bottom `rows` liquid rows of a flat lattice (the sum is 0.28, 0.043, 0.002 at 0.5, 1.5, 2.5 spacings)
+constexpr double wall_cover_of_rows(int rows) { return rows >= 2 ? 0.02 : 0.05; }
 // How eq. 22-23's force is closed in a single-phase drop (rime.fluid:surface): shepard, the doubled
 // colour-gradient force with Morris' renormalised curvature (rime up to session 15); consistent, the
 // force along the pressure term's own free-surface gradient with a first-moment corrected curvature;
@@ -65,6 +68,10 @@ struct ModelOptions {
   // ContactAngleNormal's blend: no turn where the normal's lateral part |t| is below turn_start, the
   // full turn from turn_start + turn_ramp on (0, 0: the full turn everywhere, the earlier model)
   double turn_start = 0.02, turn_ramp = 0.06;
+  // A liquid particle is next to a wall (its normal turned to the contact angle, its surface force kept
+  // out of the wall) where the wall's Shepard sum on it passes this: 0.05 takes the bottom row, 0.02 two
+  // rows (contact_angle_rows), which holds a 120-degree cap but lets an R/dx = 20 lamella's tip run (README)
+  double near_wall_cover = wall_cover_of_rows(1);
   IceConductivityCorrection ice{};
   bool heat = true;                  // energy equation on
   bool work_terms = true;            // pressure work and viscous heating of eq. 6

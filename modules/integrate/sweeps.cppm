@@ -65,9 +65,10 @@ template <int D> template <class Pairs> void Solver<D>::colour_sweep(const Pairs
       if (colour) cbar += SmoothedColour<D>{}(c, q);
       if (P_.kind[q.j] == Kind::wall) { wall_cover += c.V(q.j) * q.W; wall_grad -= q.gradW * c.V(q.j); }
     });
-    // next to a wall, its outward normal from the gradient of the wall's Shepard sum; the sum passes 0.05
-    // in the bottom liquid row only (on a flat lattice 0.28, 0.043, 0.002 at 0.5, 1.5, 2.5 spacings up)
-    aux_.wall_normal[i] = wall_cover > 0.05 && wall_grad.norm() > 0.0 ? Vec<D>(wall_grad / wall_grad.norm()) : Vec<D>::Zero();
+    // next to a wall, its outward normal from the gradient of the wall's Shepard sum, where that sum passes
+    // near_wall_cover (on a flat lattice 0.28, 0.043, 0.002 at 0.5, 1.5, 2.5 spacings up: 0.05 takes the
+    // bottom row, 0.02 two rows; ModelOptions)
+    aux_.wall_normal[i] = wall_cover > S_.options.near_wall_cover && wall_grad.norm() > 0.0 ? Vec<D>(wall_grad / wall_grad.norm()) : Vec<D>::Zero();
     bool fell_back = true;
     aux_.L[i] = correct && P_.kind[i] == Kind::fluid ? correction.inverse(B, fell_back) : Mat<D>::Identity();
     aux_.cbar[i] = cbar;

@@ -55,16 +55,18 @@ std::vector<Verification> run_verification(const std::string& name, double scale
     if (auto v = surface_cases(name.substr(0, name.size() - suffix.size()), f, cells); !v.empty()) return v;
   }
   // the same drops run three times as long: the angle at 120 deg does not hold (README, Limitations);
-  // -symmetric: with the wall viscosity of the paper's studies, under which it does
-  if (name == "contact-angle-long" || name == "contact-angle-long-symmetric") {
-    const bool symmetric = name.ends_with("-symmetric");
+  // -symmetric: with the wall viscosity of the paper's studies; -two-rows: with the normals turned in
+  // the two bottom liquid rows, which holds it (judged)
+  if (name == "contact-angle-long" || name == "contact-angle-long-symmetric" || name == "contact-angle-long-two-rows") {
+    const bool symmetric = name.ends_with("-symmetric"), two_rows = name.ends_with("-two-rows");
     std::vector<Verification> v;
     for (double theta : {60.0, 90.0, 120.0}) {
       v.push_back(verify_contact_angle({.cells = cells(20), .theta_deg = theta, .t_end = 36e-3,
-                                        .wall_viscosity = symmetric ? WallViscosity::symmetric : WallViscosity::approaching_only}));
-      v.back().name = "contact-angle-" + fmt_num(theta) + "-long" + (symmetric ? "-symmetric" : "");
-      if (!symmetric) v.back().note += " (reported, not judged)";
-      v.back().judged = false;
+                                        .wall_viscosity = symmetric ? WallViscosity::symmetric : WallViscosity::approaching_only,
+                                        .contact_angle_rows = two_rows ? 2 : 1}));
+      v.back().name = "contact-angle-" + fmt_num(theta) + "-long" + (symmetric ? "-symmetric" : two_rows ? "-two-rows" : "");
+      if (!symmetric && !two_rows) v.back().note += " (reported, not judged)";
+      v.back().judged = two_rows;
     }
     return v;
   }

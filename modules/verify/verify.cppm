@@ -79,6 +79,7 @@ struct ContactAngleParams {
   SurfaceForce surface_force = SurfaceForce::shepard;
   // the paper's switch is judged; the symmetric form of the paper's studies (hu_case) is reported
   WallViscosity wall_viscosity = WallViscosity::approaching_only;
+  int contact_angle_rows = 1;  // DropletImpact's: the liquid rows whose normals take the angle
 };
 Verification verify_contact_angle(const ContactAngleParams& = {});
 

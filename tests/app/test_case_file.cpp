@@ -45,6 +45,7 @@ layers = 6
 [surface]
 sigma = 0.05
 contact_angle = 75
+contact_angle_rows = 2
 [ice]
 correction = false
 alpha0 = 1.2
@@ -66,6 +67,7 @@ artificial_stress = 0.3
   CHECK(d.wall_layers == 6);
   CHECK(d.sigma == 0.05);
   CHECK(d.contact_angle_deg == 75.0);
+  CHECK(d.contact_angle_rows == 2);
   CHECK_FALSE(d.ice.enabled);
   CHECK(d.ice.alpha0 == 1.2);
   CHECK(d.ice.X == 0.8);
@@ -115,6 +117,7 @@ TEST_CASE("case-file mistakes name the file, line, key, value and range", "[case
   CHECK_THAT(error_of("[droplet]\nspeed = \"fast\"\n"), ContainsSubstring("droplet.speed must be a number"));
   CHECK_THAT(error_of("[droplet]\nsped = 2\n"), ContainsSubstring("unknown key droplet.sped"));
   CHECK_THAT(error_of("[surface]\ncontact_angle = 180\n"), ContainsSubstring("surface.contact_angle"));
+  CHECK_THAT(error_of("[surface]\ncontact_angle_rows = 3\n"), ContainsSubstring("surface.contact_angle_rows"));
   CHECK_THAT(error_of("[wall]\ntemperature = 5\n"), ContainsSubstring("wall.temperature"));
   CHECK_THAT(error_of("[numerics]\nresolution = 10.5\n"), ContainsSubstring("whole number"));
   CHECK_THAT(error_of("[numerics]\nartificial_stress = 1.0\n"), ContainsSubstring("numerics.artificial_stress = 1.000000 is out of range"));

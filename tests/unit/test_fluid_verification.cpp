@@ -119,6 +119,7 @@ TEST_CASE("a drop on the wall settles to the requested static contact angle", "[
 // The same drops run three times as long (hidden, not [verification]: ctest selects that tag, hidden or not;
 // 63 s on 2 threads). Known to fail (session 29): the
 // angles drift toward 90 deg, measured 64.6 / 88.9 / 106.7 deg over 18-36 ms for 60 / 90 / 120.
+// With the bottom row alone turned the normals give about half of Young's force (`contact-line-force`).
 TEST_CASE("the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long][!mayfail]") {
   for (const auto& v : run_verification("contact-angle-long")) {
     INFO(v.describe());
@@ -133,6 +134,12 @@ TEST_CASE("with the studies' wall viscosity the static contact angle holds to 36
     INFO(v.describe());
     CHECK(v.error <= v.tolerance);
   }
+}
+// With the normals turned in two rows (contact_angle_rows = 2) the angles hold: measured 62.3 / 88.1 /
+// 118.9 deg over 18-36 ms (R/dx = 40, `--scale 2`: 120 deg reads 120.5). Not the default: it lets an
+// R/dx = 20 lamella's tip run ahead (README, Limitations).
+TEST_CASE("with the normals turned in two rows the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long]") {
+  for (const auto& v : run_verification("contact-angle-long-two-rows")) check(v);
 }
 
 // The film's end is pulled in by sigma (1 - cos theta) at every angle. Measured (16 x 80 spacings):
