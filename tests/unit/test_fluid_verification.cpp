@@ -136,8 +136,9 @@ TEST_CASE("with the studies' wall viscosity the static contact angle holds to 36
   }
 }
 // With the normals turned in two rows (contact_angle_rows = 2) the angles hold: measured 62.3 / 88.1 /
-// 118.9 deg over 18-36 ms (R/dx = 40, `--scale 2`: 120 deg reads 120.5). Not the default: it lets an
-// R/dx = 20 lamella's tip run ahead (README, Limitations).
+// 118.9 deg over 18-36 ms (at R/dx = 40, `--scale 2`, 120 deg reads 120.5 and the 60-degree drop loses a
+// particle at 22.6 ms, as it does with one row). Not the default: it lets an R/dx = 20 lamella's tip run
+// ahead (README, Limitations).
 TEST_CASE("with the normals turned in two rows the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long]") {
   for (const auto& v : run_verification("contact-angle-long-two-rows")) check(v);
 }
