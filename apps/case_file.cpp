@@ -146,12 +146,13 @@ void apply_case_text(std::string_view content, const std::string& path, DropletI
       d.wall_model = text(path, *t, "wall", "model", {"isothermal", "conducting"}) == "conducting" ? WallModel::conducting : WallModel::isothermal;
   }
   if (auto* t = root["surface"].as_table()) {
-    known_keys(path, *t, "surface", {"sigma", "weber", "contact_angle", "contact_angle_rows"});
+    known_keys(path, *t, "surface", {"sigma", "weber", "contact_angle", "contact_angle_rows", "wall_contact_normals"});
     if (t->contains("sigma") && t->contains("weber")) throw InputError(path + ": give surface.sigma or surface.weber, not both");
     if (t->contains("sigma")) d.sigma = number(path, *t, "surface", "sigma", 0.0, 1.0, true);
     if (t->contains("weber")) d.sigma = sigma_for_weber(d, number(path, *t, "surface", "weber", 0.0, 1e5, true));
     if (t->contains("contact_angle")) d.contact_angle_deg = number(path, *t, "surface", "contact_angle", 0.0, 180.0, true, true);
     if (t->contains("contact_angle_rows")) d.contact_angle_rows = whole(path, *t, "surface", "contact_angle_rows", 1.0, 2.0);
+    if (t->contains("wall_contact_normals")) d.wall_contact_normals = boolean(path, *t, "surface", "wall_contact_normals");
   }
   if (auto* t = root["ice"].as_table()) {  // eq. 31-33
     known_keys(path, *t, "ice", {"correction", "alpha0", "influence"});

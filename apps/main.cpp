@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
 
   rime::app::VerifyArgs verify;
   auto* v = app.add_subcommand("verify", "run the verification cases against theory and experiment");
-  v->add_option("names", verify.names, "cases to run (default: all but early-spreading-3d, contact-angle-long[-symmetric|-two-rows], oscillation-damping and the *-consistent and *-consistent-normal ones)");
+  v->add_option("names", verify.names, "cases to run (default: all but early-spreading-3d, contact-angle-long[-symmetric|-two-rows|-wall-normals], oscillation-damping and the *-consistent and *-consistent-normal ones)");
   v->add_option("--scale", verify.scale, "resolution multiplier")->check(CLI::Range(0.25, 16.0));
   v->add_option("--data", verify.data_dir, "reference data directory")->check(CLI::ExistingDirectory);
 

@@ -25,6 +25,9 @@ struct DropletImpact {
   // the liquid rows next to the wall whose normals take the contact angle (ModelOptions::near_wall_cover):
   // 1, the default; 2 holds a 120-degree cap at rest but lets a thin lamella's tip run (README)
   int contact_angle_rows = 1;
+  // the wall particles at the liquid's edge carry the contact-angle normal too (ModelOptions; false: the
+  // model to session 34)
+  bool wall_contact_normals = false;
   double sigma = 0.072;             // N/m
   double viscosity = 1.0e-3;        // mu of the liquid, Pa s
   double sound_speed = 0.0;         // m/s; 0: the default rule (default_sound_speed)
@@ -128,6 +131,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   c.model.density_diffusion = d.density_diffusion;
   c.model.wall_viscosity = d.wall_viscosity;
   c.model.near_wall_cover = wall_cover_of_rows(d.contact_angle_rows);
+  c.model.wall_contact_normals = d.wall_contact_normals;
   return c;
 }
 

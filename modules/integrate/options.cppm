@@ -72,6 +72,9 @@ struct ModelOptions {
   // out of the wall) where the wall's Shepard sum on it passes this: 0.05 takes the bottom row, 0.02 two
   // rows (contact_angle_rows), which holds a 120-degree cap but lets an R/dx = 20 lamella's tip run (README)
   double near_wall_cover = wall_cover_of_rows(1);
+  // true: the wall particles at the liquid's edge carry the contact-angle normal too (WallContactNormal),
+  // which holds a 120-degree cap at rest; false: the liquid's bottom row alone (the model to session 34)
+  bool wall_contact_normals = false;
   IceConductivityCorrection ice{};
   bool heat = true;                  // energy equation on
   bool work_terms = true;            // pressure work and viscous heating of eq. 6

@@ -96,19 +96,32 @@ template <int D> template <class Pairs> void Solver<D>::renormalised_diffusion_s
   });
 }
 
-// Sweep 3, liquid particles: colour gradient and unit normal (eq. 20-21).
+// Sweep 3, liquid particles: colour gradient and unit normal (eq. 20-21); with the contact-angle wetting
+// model, also the wall particles at the liquid's edge (WallContactNormal).
 template <int D> template <class Pairs> void Solver<D>::normal_sweep(const Pairs& pairs) {
   const auto c = context();
-  const double h = S_.constants.h;
+  const double h = S_.constants.h, theta = S_.contact_angle_deg * pi / 180.0;
   const bool turn = S_.options.wetting == WettingModel::contact_angle_normal;
-  const ContactAngleNormal<D> contact{S_.contact_angle_deg * pi / 180.0, S_.options.turn_start, S_.options.turn_ramp};
+  const bool wall_normals = turn && S_.options.wall_contact_normals;
+  const ContactAngleNormal<D> contact{theta, S_.options.turn_start, S_.options.turn_ramp};
+  const WallContactNormal<D> wall_contact{theta};
   for_each_particle(P_.size(), [&](std::size_t i) {
-    Vec<D> n = Vec<D>::Zero();
-    if (P_.kind[i] == Kind::fluid)
+    Vec<D> n = Vec<D>::Zero(), nhat = Vec<D>::Zero();
+    if (P_.kind[i] == Kind::fluid) {
       for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { n += ColourGradient<D>{}(c, q); });
-    Vec<D> nhat = ColourGradient<D>::unit(n, h, S_.options.normal_threshold);
-    if (turn && !nhat.isZero() && !aux_.wall_normal[i].isZero()) {
-      nhat = contact(nhat, aux_.wall_normal[i]);
+      nhat = ColourGradient<D>::unit(n, h, S_.options.normal_threshold);
+      if (turn && !nhat.isZero() && !aux_.wall_normal[i].isZero()) {
+        nhat = contact(nhat, aux_.wall_normal[i]);
+        n = nhat * n.norm();
+      }
+    } else if (wall_normals && P_.kind[i] == Kind::wall && !search_.still(i) && !aux_.wall_normal[i].isZero()) {
+      double cover = 0.0;  // n: the liquid's Shepard gradient on the wall particle, towards the liquid
+      for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) {
+        if (P_.kind[q.j] != Kind::fluid) return;
+        n += q.gradW * c.V(q.j);
+        cover += c.V(q.j) * q.W;
+      });
+      nhat = wall_contact(n, cover, aux_.wall_normal[i]);
       n = nhat * n.norm();
     }
     aux_.n[i] = n;

@@ -40,6 +40,7 @@ Verification verify_contact_angle(const ContactAngleParams& p) {
   DropletImpact d;
   d.radius = p.radius; d.speed = 0.0; d.cells = p.cells; d.heat = false; d.contact_angle_deg = p.theta_deg;
   d.wall_width = 8.0; d.gap = 0.0; d.wall_viscosity = p.wall_viscosity; d.contact_angle_rows = p.contact_angle_rows;
+  d.wall_contact_normals = p.wall_contact_normals;
   Case<2> c = droplet_on_wall<2>(d);
   c.gravity = 0.0;
   c.model.wetting = p.wetting;
@@ -67,12 +68,12 @@ Verification verify_contact_angle(const ContactAngleParams& p) {
   }
   const double measured = failure.empty() && n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
   const bool paper = p.wetting == WettingModel::paper, symmetric = p.wall_viscosity == WallViscosity::symmetric;
-  const std::string rows = p.contact_angle_rows == 2 ? "-two-rows" : "";
-  return {std::string(paper ? "contact-angle-paper-" : "contact-angle-") + fmt_num(p.theta_deg) + form_suffix(p.surface_force) + (symmetric ? "-symmetric" : "") + rows,
+  const std::string rows = p.contact_angle_rows == 2 ? "-two-rows" : "", walls = p.wall_contact_normals ? "-wall-normals" : "";
+  return {std::string(paper ? "contact-angle-paper-" : "contact-angle-") + fmt_num(p.theta_deg) + form_suffix(p.surface_force) + (symmetric ? "-symmetric" : "") + rows + walls,
           "static contact angle from cap height and base, deg", measured,
           p.theta_deg, std::abs(measured - p.theta_deg), 10.0,
           "R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) + ", no gravity, from a 90-degree cap, mean over the last half of " +
-              fmt_num(p.t_end) + " s (error in degrees)" + (rows.empty() ? "" : "; normals turned in two rows") + (paper ? "; the paper's wetting rule: reported, not judged" : "") +
+              fmt_num(p.t_end) + " s (error in degrees)" + (rows.empty() ? "" : "; normals turned in two rows") + (walls.empty() ? "" : "; the wall's normals at the edge take the angle too") + (paper ? "; the paper's wetting rule: reported, not judged" : "") +
               (symmetric ? "; the studies' symmetric wall viscosity (reported, not judged)" : "") + failure,
           !paper && !symmetric};
 }

@@ -56,17 +56,19 @@ std::vector<Verification> run_verification(const std::string& name, double scale
   }
   // the same drops run three times as long: the angle at 120 deg does not hold (README, Limitations);
   // -symmetric: with the wall viscosity of the paper's studies; -two-rows: with the normals turned in
-  // the two bottom liquid rows, which holds it (judged)
-  if (name == "contact-angle-long" || name == "contact-angle-long-symmetric" || name == "contact-angle-long-two-rows") {
-    const bool symmetric = name.ends_with("-symmetric"), two_rows = name.ends_with("-two-rows");
+  // the two bottom liquid rows, -wall-normals: with the wall's normals at the liquid's edge turned too;
+  // each of the last two holds it (judged)
+  if (name == "contact-angle-long" || name == "contact-angle-long-symmetric" || name == "contact-angle-long-two-rows" ||
+      name == "contact-angle-long-wall-normals") {
+    const bool symmetric = name.ends_with("-symmetric"), two_rows = name.ends_with("-two-rows"), walls = name.ends_with("-wall-normals");
     std::vector<Verification> v;
     for (double theta : {60.0, 90.0, 120.0}) {
       v.push_back(verify_contact_angle({.cells = cells(20), .theta_deg = theta, .t_end = 36e-3,
                                         .wall_viscosity = symmetric ? WallViscosity::symmetric : WallViscosity::approaching_only,
-                                        .contact_angle_rows = two_rows ? 2 : 1}));
-      v.back().name = "contact-angle-" + fmt_num(theta) + "-long" + (symmetric ? "-symmetric" : two_rows ? "-two-rows" : "");
-      if (!symmetric && !two_rows) v.back().note += " (reported, not judged)";
-      v.back().judged = two_rows;
+                                        .contact_angle_rows = two_rows ? 2 : 1, .wall_contact_normals = walls}));
+      v.back().name = "contact-angle-" + fmt_num(theta) + "-long" + (symmetric ? "-symmetric" : two_rows ? "-two-rows" : walls ? "-wall-normals" : "");
+      if (!symmetric && !two_rows && !walls) v.back().note += " (reported, not judged)";
+      v.back().judged = two_rows || walls;
     }
     return v;
   }

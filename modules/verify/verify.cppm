@@ -80,6 +80,7 @@ struct ContactAngleParams {
   // the paper's switch is judged; the symmetric form of the paper's studies (hu_case) is reported
   WallViscosity wall_viscosity = WallViscosity::approaching_only;
   int contact_angle_rows = 1;  // DropletImpact's: the liquid rows whose normals take the angle
+  bool wall_contact_normals = false;  // DropletImpact's: the wall particles at the edge carry the angle too
 };
 Verification verify_contact_angle(const ContactAngleParams& = {});
 

@@ -46,6 +46,7 @@ layers = 6
 sigma = 0.05
 contact_angle = 75
 contact_angle_rows = 2
+wall_contact_normals = true
 [ice]
 correction = false
 alpha0 = 1.2
@@ -68,6 +69,7 @@ artificial_stress = 0.3
   CHECK(d.sigma == 0.05);
   CHECK(d.contact_angle_deg == 75.0);
   CHECK(d.contact_angle_rows == 2);
+  CHECK(d.wall_contact_normals);
   CHECK_FALSE(d.ice.enabled);
   CHECK(d.ice.alpha0 == 1.2);
   CHECK(d.ice.X == 0.8);
@@ -123,6 +125,7 @@ TEST_CASE("case-file mistakes name the file, line, key, value and range", "[case
   CHECK_THAT(error_of("[numerics]\nartificial_stress = 1.0\n"), ContainsSubstring("numerics.artificial_stress = 1.000000 is out of range"));
   CHECK_THAT(error_of("[surface]\nsigma = 0.07\nweber = 100\n"), ContainsSubstring("not both"));
   CHECK_THAT(error_of("[ice]\ncorrection = 1\n"), ContainsSubstring("ice.correction must be true or false"));
+  CHECK_THAT(error_of("[surface]\nwall_contact_normals = 1\n"), ContainsSubstring("surface.wall_contact_normals must be true or false"));
   CHECK_THAT(error_of("[ice]\ninfluence = 1.5\n"), ContainsSubstring("ice.influence"));
   CHECK_THAT(error_of("[droplet\n"), ContainsSubstring("case.toml:1"));
   CHECK_THAT(error_of("droplet = 3\n"), ContainsSubstring("must be a table"));

@@ -142,6 +142,13 @@ TEST_CASE("with the studies' wall viscosity the static contact angle holds to 36
 TEST_CASE("with the normals turned in two rows the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long]") {
   for (const auto& v : run_verification("contact-angle-long-two-rows")) check(v);
 }
+// With the wall's normals at the liquid's edge turned too (wall_contact_normals) the angles hold with one
+// row: measured 63.2 / 88.9 / 121.7 deg over 18-36 ms (at R/dx = 40 the 60-degree drop keeps its particles
+// to 36 ms, 62.7 deg, and the 120-degree cap reads 102.9 deg over 6-12 ms and loses a particle at 29 ms).
+// Not yet the default: the studies' figures were measured without it (README, Limitations).
+TEST_CASE("with the wall's normals turned at the liquid's edge the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long]") {
+  for (const auto& v : run_verification("contact-angle-long-wall-normals")) check(v);
+}
 
 // The film's end is pulled in by sigma (1 - cos theta) at every angle. Measured (16 x 80 spacings):
 // 2.02 / 1.26 / 1.00 times that at 60 / 90 / 120 degrees; the 60 and 90 degree cases are known to fail.
