@@ -49,7 +49,7 @@ struct RunArgs {
 };
 
 struct RunSummary {
-  double beta_max = 0.0, extent_max = 0.0, icing_time = 0.0, final_frozen = 0.0, wall_seconds = 0.0;
+  double beta_max = 0.0, beta_max_connected = 0.0, extent_max = 0.0, icing_time = 0.0, final_frozen = 0.0, wall_seconds = 0.0;
   long steps = 0, particles = 0, checkpoints = 0;
   int cells = 0;                    // R_d / dx as run (a case file may set it)
   double sound_speed = 0.0;         // c of eq. 7 as run, m/s

@@ -68,11 +68,13 @@ DropletImpact impact_from(const RunArgs& a) {
 // The loop's own variables, saved in a checkpoint in this order.
 struct LoopState {
   double next_fields = 0.0, next_row = 0.0, charted_heat_start = 0.0, charted_half = 0.0, beta_max = 0.0, extent_max = 0.0,
-         wall_before = 0.0;
-  std::vector<double> values() const { return {next_fields, next_row, charted_heat_start, charted_half, beta_max, extent_max, wall_before}; }
+         wall_before = 0.0, beta_max_connected = 0.0;
+  std::vector<double> values() const {
+    return {next_fields, next_row, charted_heat_start, charted_half, beta_max, extent_max, wall_before, beta_max_connected};
+  }
   static LoopState from(const std::vector<double>& v) {
-    require(v.size() == 7, "checkpoint loop values", static_cast<double>(v.size()), "7 (a checkpoint of another rime version?)");
-    return {v[0], v[1], v[2], v[3], v[4], v[5], v[6]};
+    require(v.size() == 8, "checkpoint loop values", static_cast<double>(v.size()), "8 (a checkpoint of another rime version?)");
+    return {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]};
   }
 };
 }  // namespace
@@ -101,6 +103,7 @@ template <int D> RunSummary run_case_in(const RunArgs& a, const DropletImpact& d
   RunSummary r;
   r.sound_speed = c.sound_speed;
   r.beta_max = loop.beta_max;
+  r.beta_max_connected = loop.beta_max_connected;
   r.extent_max = loop.extent_max;
   const auto t0 = std::chrono::steady_clock::now();
   const double wall_before = loop.wall_before;  // wall time of the run before its resume
@@ -108,6 +111,7 @@ template <int D> RunSummary run_case_in(const RunArgs& a, const DropletImpact& d
   double next_print = 0.0, next_checkpoint = a.checkpoint_seconds > 0.0 ? a.checkpoint_seconds : 1e300;
   auto save = [&](const Snapshot<D>& s) {
     loop.beta_max = r.beta_max;
+    loop.beta_max_connected = r.beta_max_connected;
     loop.extent_max = r.extent_max;
     loop.wall_before = wall();
     const Stopwatch watch(r.output_seconds);
@@ -124,6 +128,7 @@ template <int D> RunSummary run_case_in(const RunArgs& a, const DropletImpact& d
       continue;  // the generator throws next
     }
     r.beta_max = std::max(r.beta_max, s.obs.spreading);
+    r.beta_max_connected = std::max(r.beta_max_connected, s.obs.connected_spreading);
     r.extent_max = std::max(r.extent_max, s.obs.extent);
     r.steps = s.step;
     r.particles = static_cast<long>(s.x.size());
@@ -251,6 +256,7 @@ int run(const RunArgs& a) {
                       {{a.dimensions == 3 ? "rime (3-D)" : "rime (2-D)", &r}}, !a.flow_only);
   fmt::print("\nsummary\n");
   fmt::print("  beta_max (wetted R/R_d)      {:.3f}\n", r.beta_max);
+  fmt::print("  the same, connected band     {:.3f}\n", r.beta_max_connected);
   fmt::print("  max lateral extent / R_d     {:.3f}\n", r.extent_max);
   const std::string icing = a.flow_only ? std::string("none (--flow-only)")
                            : std::isnan(r.icing_time) ? std::string("not reached") : fmt::format("{:.4f} s", r.icing_time);

@@ -132,7 +132,7 @@ int sweep(const SweepArgs& a) {
       const RunSummary& s = results[k];
       if (!errors[k].empty()) fmt::print("{} = {:g}: failed: {}\n", name, v, errors[k]);
       else
-        fmt::print("{} = {:g}: beta_max {:.3f}, icing time {}, {:.1f} s wall\n", name, v, s.beta_max,
+        fmt::print("{} = {:g}: beta_max {:.3f} (connected band {:.3f}), icing time {}, {:.1f} s wall\n", name, v, s.beta_max, s.beta_max_connected,
                    std::isnan(s.icing_time) ? std::string("not reached") : fmt::format("{:.3f} s", s.icing_time), s.wall_seconds);
     }
   };
@@ -146,8 +146,8 @@ int sweep(const SweepArgs& a) {
     if (errors[k].empty() && results[k].cells > 0) cells = results[k].cells;
   std::ofstream csv(table);
   csv << "# rime sweep of case '" << (a.base.case_file.empty() ? a.base.preset : a.base.case_file) << "' over " << name
-      << "; R/dx = " << cells << "; units: velocity m/s, wall_temperature C, weber 1, beta_max 1, icing_time s, wall_seconds s, sound_speed m/s\n"
-      << name << ",beta_max,extent_max,icing_time,final_frozen_fraction,steps,particles,wall_seconds,sound_speed\n";
+      << "; R/dx = " << cells << "; units: velocity m/s, wall_temperature C, weber 1, beta_max 1, icing_time s, wall_seconds s, sound_speed m/s, beta_max_connected 1\n"
+      << name << ",beta_max,extent_max,icing_time,final_frozen_fraction,steps,particles,wall_seconds,sound_speed,beta_max_connected\n";
   const std::string model = a.base.dimensions == 3 ? "rime (3-D)" : "rime (2-D)";
   Series beta{model + (a.base.dimensions == 3 ? ", wetted D/D_0" : ", wetted R/R_d"), {}, {}}, icing{model, {}, {}};
   for (std::size_t k = 0; k < n; ++k) {
@@ -155,7 +155,8 @@ int sweep(const SweepArgs& a) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const bool ok = errors[k].empty();
     csv << values[k] << ',' << (ok ? s.beta_max : nan) << ',' << (ok ? s.extent_max : nan) << ',' << (ok ? s.icing_time : nan) << ','
-        << (ok ? s.final_frozen : nan) << ',' << s.steps << ',' << s.particles << ',' << s.wall_seconds << ',' << s.sound_speed << '\n';
+        << (ok ? s.final_frozen : nan) << ',' << s.steps << ',' << s.particles << ',' << s.wall_seconds << ',' << s.sound_speed << ','
+        << (ok ? s.beta_max_connected : nan) << '\n';
     beta.x.push_back(values[k]); beta.y.push_back(ok ? s.beta_max : nan);
     icing.x.push_back(values[k]); icing.y.push_back(ok ? s.icing_time : nan);
   }

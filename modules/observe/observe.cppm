@@ -14,6 +14,7 @@ export namespace rime {
 
 struct Observables {
   double spreading = 0.0;         // wetted half-width of the contact line / R_d
+  double connected_spreading = 0.0;  // the same, only as far as the wetted band runs on without a dry gap (below)
   double extent = 0.0;            // largest lateral half-extent of the droplet / R_d
   double height = 0.0;            // droplet top above the wall, m
   double frozen_fraction = 0.0;   // frozen mass / droplet mass
@@ -42,12 +43,35 @@ template <int D> Vec<D> wall_reach(const Particles<D>& P, const Vec<D>& axis, do
   return any ? Vec<D>(reach.array() + 0.5 * dx) : Vec<D>::Constant(std::numeric_limits<double>::infinity());
 }
 
+// How far a wetted band runs out, m. `near` are the droplet particles within two spacings of the wall
+// top, as (distance from the axis with the half spacing, in the contact layer); walked out from the
+// innermost until a dry gap wider than 2.5 spacings (a lattice column missing and then some), the edge
+// is the outermost contact-layer particle passed. What lies beyond (a splash that touched down, a puddle
+// left behind by a lamella that lifted off) is not the drop's contact line, and `spreading` reads it
+// (Limitations: at R/dx = 40, 8 R/U, a splashed particle set beta_max to 10). The walk goes over two
+// spacings, not the contact layer's one, since at R/dx = 20 a lamella's bottom particles sit at 0.4-1.5
+// spacings above the wall and a one-spacing layer reads gaps of 4 spacings under liquid that is there.
+struct NearWall { double edge; bool in_contact_layer; };
+inline double connected_edge(std::vector<NearWall>& near, double dx) {
+  constexpr double max_gap = 2.5;  // spacings
+  std::ranges::sort(near, {}, &NearWall::edge);
+  double reached = 0.0, wetted = 0.0;
+  for (std::size_t k = 0; k < near.size(); ++k) {
+    if (k > 0 && near[k].edge - reached > max_gap * dx) break;
+    reached = near[k].edge;
+    if (near[k].in_contact_layer) wetted = reached;
+  }
+  return wetted;
+}
+
 // A droplet particle is in the contact layer when its centre is within one spacing of the wall top
 // (the first lattice layer sits at dx/2) and it is over the wall: one that runs off the wall's edge
 // and falls past it does not wet it (at 1 m/s, R/dx = 12, flowed to 12.5 R/U, it read 12 R_d on a
 // wall 10 R_d wide). Widths count the particle's own half spacing.
 // `reach`: wall_reach of P (the stepper takes it once: walls do not move).
 // `detached` (optional): droplet particles that splashed off; they are left out of the frozen fraction.
+// The connected spreading walks each side of a 2-D drop (x below and above the axis) and, in 3-D, the
+// distance from the axis whatever the azimuth.
 template <int D>
 Observables observe(const Particles<D>& P, const Reference<D>& ref, double dx, const Vec<D>& reach,
                     const std::vector<std::uint8_t>* detached = nullptr) {
@@ -56,6 +80,7 @@ Observables observe(const Particles<D>& P, const Reference<D>& ref, double dx, c
   double top = -std::numeric_limits<double>::max(), mass = 0.0, frozen = 0.0, Tsum = 0.0;
   double wetted = 0.0, extent = 0.0;
   std::size_t layer = 0;
+  std::vector<NearWall> side[2];  // below and above the axis (2-D); all of them in side[1] (3-D)
   const auto over_wall = [&](const Vec<D>& x) {
     const Vec<D> d = (x - ref.axis).cwiseAbs();
     for (int k = 0; k < D - 1; ++k)
@@ -69,13 +94,16 @@ Observables observe(const Particles<D>& P, const Reference<D>& ref, double dx, c
     const double z = P.x[i][D - 1] - ref.wall_top;
     extent = std::max(extent, lateral);
     top = std::max(top, z + 0.5 * dx);
-    if (z < dx && over_wall(P.x[i])) { wetted = std::max(wetted, lateral); Tsum += P.T[i]; ++layer; }
+    const bool over = z < 2.0 * dx && over_wall(P.x[i]);
+    if (over) side[D == 2 && P.x[i][0] < ref.axis[0] ? 0 : 1].push_back({lateral, z < dx});
+    if (over && z < dx) { wetted = std::max(wetted, lateral); Tsum += P.T[i]; ++layer; }
     if (detached && (*detached)[i]) { o.detached_fraction += P.m[i]; continue; }
     mass += P.m[i];
     frozen += P.m[i] * (1.0 - P.phi[i]);
     if (P.kind[i] == Kind::fluid) o.kinetic_energy += 0.5 * P.m[i] * P.v[i].squaredNorm();
   }
   o.spreading = wetted / R;
+  o.connected_spreading = std::max(connected_edge(side[0], dx), connected_edge(side[1], dx)) / R;
   o.extent = extent / R;
   o.height = top;
   o.frozen_fraction = mass > 0.0 ? frozen / mass : 0.0;

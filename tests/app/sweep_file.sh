@@ -12,6 +12,9 @@ grep -q "R/dx = 5;" "$out/sweep/sweep.csv"
 # a flow stage of 1 R/U: 1.3 ms at 1 m/s, 0.65 ms at 2 m/s
 awk -F, 'END { exit !($1 >= 0.0013 && $1 < 0.00132) }' "$out/sweep/velocity_1/run.csv"
 awk -F, 'END { exit !($1 >= 0.00065 && $1 < 0.00066) }' "$out/sweep/velocity_2/run.csv"
+# the connected band's maximum is a column of its own and never passes the outermost contact particle's
+head -2 "$out/sweep/sweep.csv" | tail -1 | grep -q ",beta_max_connected$"
+awk -F, 'NR > 2 { if (!($10 > 0 && $10 <= $2)) exit 1 }' "$out/sweep/sweep.csv"
 # every run's spreading curve in one plot; no frozen-fraction plot without a heat stage
 [ "$(grep -c '<polyline' "$out/sweep/sweep_spreading.svg")" -eq 2 ]
 [ ! -e "$out/sweep/sweep_frozen_fraction.svg" ]

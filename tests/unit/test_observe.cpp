@@ -35,3 +35,52 @@ TEST_CASE("without wall particles every contact-layer particle wets", "[unit][ob
   P.add(Kind::fluid, Vec<2>(7e-3, 0.5 * dx), Vec<2>::Zero(), 1.0, 1.0, 1000.0, 0.0, 0, false);
   CHECK(observe(P, ref, dx).spreading == Catch::Approx((7e-3 + 0.5 * dx) / R));
 }
+
+TEST_CASE("the connected spreading stops at the first dry gap wider than 2.5 spacings", "[unit][observe]") {
+  const double dx = 1e-4, R = 1e-3;
+  Reference<2> ref;
+  ref.droplet_radius = R;
+  // right: a band from the axis to 1 mm, a particle 2 spacings on (one missing: still the band), then a
+  // splash touched down 3 spacings beyond that; left: a band to 0.5 mm and a puddle 0.5 mm further out
+  std::vector<Vec<2>> drop;
+  for (double x = 0.5 * dx; x < 1e-3; x += dx) drop.emplace_back(x, 0.5 * dx);
+  const double band_end = drop.back()[0];
+  drop.emplace_back(band_end + 2.0 * dx, 0.5 * dx);
+  drop.emplace_back(band_end + 5.0 * dx, 0.5 * dx);
+  for (double x = -0.5 * dx; x > -5e-4; x -= dx) drop.emplace_back(x, 0.5 * dx);
+  drop.emplace_back(-1e-3, 0.5 * dx);
+  Particles<2> P = wall_with(5e-3, dx, {});
+  for (const auto& x : drop) P.add(Kind::fluid, x, Vec<2>::Zero(), 1.0, 1.0, 1000.0, 0.0, 0, false);
+  const Observables o = observe(P, ref, dx);
+  CHECK(o.spreading == Catch::Approx((band_end + 5.5 * dx) / R));  // the outermost, splash included
+  CHECK(o.connected_spreading == Catch::Approx((band_end + 2.5 * dx) / R));
+}
+
+TEST_CASE("the connected spreading of a band with no gap is the spreading", "[unit][observe]") {
+  const double dx = 1e-4, R = 1e-3;
+  Reference<3> ref;
+  ref.droplet_radius = R;
+  Particles<3> P;
+  for (double x = -1e-3 + 0.5 * dx; x < 1e-3; x += dx)
+    for (double y = -1e-3 + 0.5 * dx; y < 1e-3; y += dx)
+      if (x * x + y * y < 1e-6) P.add(Kind::fluid, Vec<3>(x, y, 0.5 * dx), Vec<3>::Zero(), 1.0, 1.0, 1000.0, 0.0, 0, false);
+  const Observables o = observe(P, ref, dx);
+  CHECK(o.spreading > 0.9);
+  CHECK(o.connected_spreading == Catch::Approx(o.spreading));
+}
+
+TEST_CASE("a lamella's bottom lifted to 1.5 spacings over a stretch does not cut the connected band", "[unit][observe]") {
+  const double dx = 1e-4, R = 1e-3;
+  Reference<2> ref;
+  ref.droplet_radius = R;
+  Particles<2> P = wall_with(5e-3, dx, {});
+  for (int k = 0; k < 20; ++k) {
+    const double z = k >= 8 && k < 13 ? 1.5 * dx : 0.5 * dx;  // five columns off the contact layer
+    P.add(Kind::fluid, Vec<2>((k + 0.5) * dx, z), Vec<2>::Zero(), 1.0, 1.0, 1000.0, 0.0, 0, false);
+  }
+  P.add(Kind::fluid, Vec<2>(23.5 * dx, 2.5 * dx), Vec<2>::Zero(), 1.0, 1.0, 1000.0, 0.0, 0, false);  // above the band: no bridge
+  P.add(Kind::fluid, Vec<2>(26.5 * dx, 0.5 * dx), Vec<2>::Zero(), 1.0, 1.0, 1000.0, 0.0, 0, false);  // beyond a 7-spacing gap
+  const Observables o = observe(P, ref, dx);
+  CHECK(o.connected_spreading == Catch::Approx(20.0 * dx / R));
+  CHECK(o.spreading == Catch::Approx(27.0 * dx / R));
+}
