@@ -169,6 +169,28 @@ TEST_CASE("Hu et al.: spreading rises with impact speed", "[acceptance][paper]")
   CHECK(fast.beta_max > slow.beta_max);
 }
 
+// The observer's connected band (connected_spreading) leaves out the liquid beyond a dry gap on the wall:
+// at R/dx = 8 particles splashed ahead of the lamella touch down and set the outermost reading, 3.640 /
+// 4.516 / 4.002 / 4.136 at 1 / 1.4 / 1.7 / 2 m/s, not rising from 1.4 to 1.7 m/s. The connected band
+// measured 3.217 / 3.568 / 3.660 / 3.686 (the same on 1 and 2 threads), rising at each step, the last by
+// 0.026 R_d, a fifth of a spacing; R/dx = 20: 3.693 / 3.966 / 4.078 / 4.216, 40: 4.012 / 4.084 / 4.502 /
+// 4.602 (`rime sweep --case hu --vary velocity=1,1.4,1.7,2 --flow-only --resolution N`, sweep.csv's
+// beta_max_connected). Flow only, to the heat stage's start: about 12 s on one thread.
+TEST_CASE("Hu et al.: the connected wetted band rises at every step of the speed sweep", "[acceptance][paper]") {
+  double slower = 0.0;
+  for (const double v : {1.0, 1.4, 1.7, 2.0}) {
+    const DropletImpact d = hu_case(v, 8);
+    RunOptions o = impact_run(d);
+    o.heat_stage = false;
+    o.t_end = o.flow_until;
+    double beta = 0.0;
+    for (const auto& s : simulate(droplet_on_wall<2>(d), o)) beta = std::max(beta, s.obs.connected_spreading);
+    INFO("connected beta_max " << beta << " at " << v << " m/s, " << slower << " at the speed below");
+    CHECK(beta > slower);
+    slower = beta;
+  }
+}
+
 // The paper's model: its eq. 33 makes the ice conductivity grow as v^0.99, and that is where most of the
 // paper's trend comes from (measured 1.359 s at 1 m/s against 0.792 s at 2 m/s; R/dx = 20: 1.032 / 0.731 /
 // 0.590 / 0.486 s at 1 / 1.4 / 1.7 / 2 m/s).
