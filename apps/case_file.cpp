@@ -163,15 +163,20 @@ void apply_case_text(std::string_view content, const std::string& path, DropletI
   if (auto* t = root["numerics"].as_table()) {
     known_keys(path, *t, "numerics",
                {"resolution", "sound_speed", "gap", "artificial_stress", "particle_shifting", "surface_force", "density_diffusion",
-                "wall_viscosity", "artificial_viscosity", "artificial_viscosity_resolution", "particle_shifting_resolution"});
+                "wall_viscosity", "artificial_viscosity", "artificial_viscosity_resolution", "artificial_viscosity_held_coarser",
+                "particle_shifting_resolution"});
     if (t->contains("resolution")) d.cells = whole(path, *t, "numerics", "resolution", 4.0, 400.0);
     if (t->contains("sound_speed")) d.sound_speed = number(path, *t, "numerics", "sound_speed", 0.0, 1e4);
     if (t->contains("gap")) d.gap = number(path, *t, "numerics", "gap", 0.0, 100.0);
     if (t->contains("artificial_stress")) d.artificial_stress = number(path, *t, "numerics", "artificial_stress", 0.0, 0.8);
     if (t->contains("artificial_viscosity"))
       d.artificial_viscosity = number(path, *t, "numerics", "artificial_viscosity", 0.0, 1.0, true);
-    if (t->contains("artificial_viscosity_resolution"))
-      d.artificial_viscosity_cells = whole(path, *t, "numerics", "artificial_viscosity_resolution", 4.0, 400.0);
+    if (t->contains("artificial_viscosity_resolution")) {  // held at every R/dx unless the next key says otherwise
+      d.artificial_viscosity_cells = whole(path, *t, "numerics", "artificial_viscosity_resolution", 0.0, 400.0);
+      d.artificial_viscosity_held_coarser = true;
+    }
+    if (t->contains("artificial_viscosity_held_coarser"))
+      d.artificial_viscosity_held_coarser = boolean(path, *t, "numerics", "artificial_viscosity_held_coarser");
     if (t->contains("particle_shifting")) d.particle_shifting = number(path, *t, "numerics", "particle_shifting", 0.0, 6.0);
     if (t->contains("particle_shifting_resolution"))
       d.particle_shifting_cells = whole(path, *t, "numerics", "particle_shifting_resolution", 4.0, 400.0);

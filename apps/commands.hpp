@@ -33,7 +33,9 @@ struct RunArgs {
   bool flow_only = false;           // no heat transfer or freezing: the run ends at flow_until (a spreading study)
   std::string wall_viscosity;       // non-empty: WallViscosity by name (else the case's, symmetric for the presets)
   double artificial_viscosity = 0.0;  // > 0: alpha of eq. 9 (else the case's, 0.1 for the presets)
-  int artificial_viscosity_resolution = 0;  // > 0: alpha is that at this R/dx and goes with R/dx (DropletImpact)
+  // > 0: alpha is that at this R/dx and goes with R/dx at every R/dx; 0: alpha at every R/dx (the paper's);
+  // < 0: the case's (the presets hold the paper's alpha on lattices finer than their own: DropletImpact)
+  int artificial_viscosity_resolution = -1;
   double particle_shifting = -1.0;  // >= 0: A of ParticleShifting (else the case's, 0 for the presets)
   int particle_shifting_resolution = 0;  // > 0: A is that at this R/dx and goes with R/dx (DropletImpact)
   int contact_angle_rows = 0;       // > 0: DropletImpact::contact_angle_rows (else the case's, 1)

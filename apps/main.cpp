@@ -52,8 +52,9 @@ void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
   c->add_option("--artificial-viscosity", r.artificial_viscosity, "alpha of eq. 9 (the paper's 0.1; its viscosity alpha h c / 8 goes with h)")
       ->check(CLI::Range(0.001, 1.0));
   c->add_option("--artificial-viscosity-resolution", r.artificial_viscosity_resolution,
-                "alpha is --artificial-viscosity's at this R/dx and goes with R/dx, holding alpha h c / 8 (README)")
-      ->check(CLI::Range(4, 400));
+                "alpha is --artificial-viscosity's at this R/dx and goes with R/dx, holding alpha h c / 8 at every R/dx; 0: alpha at "
+                "every R/dx, the paper's model (the presets hold it on finer lattices than R/dx = 20, Chen's 16: README)")
+      ->check(CLI::Range(0, 400));
   c->add_option("--particle-shifting", r.particle_shifting, "A of Lind's particle shifting (0: off, the paper's model)")->check(CLI::Range(0.0, 6.0));
   c->add_option("--particle-shifting-resolution", r.particle_shifting_resolution,
                 "A is --particle-shifting's at this R/dx and goes with R/dx, holding its diffusivity A h |v| (README)")

@@ -58,7 +58,10 @@ DropletImpact impact_from(const RunArgs& a) {
   if (a.particle_shifting >= 0.0) d.particle_shifting = a.particle_shifting;
   if (a.particle_shifting_resolution > 0) d.particle_shifting_cells = a.particle_shifting_resolution;
   if (a.artificial_viscosity > 0.0) d.artificial_viscosity = a.artificial_viscosity;
-  if (a.artificial_viscosity_resolution > 0) d.artificial_viscosity_cells = a.artificial_viscosity_resolution;
+  if (a.artificial_viscosity_resolution >= 0) {
+    d.artificial_viscosity_cells = a.artificial_viscosity_resolution;
+    d.artificial_viscosity_held_coarser = true;
+  }
   if (a.contact_angle_rows > 0) d.contact_angle_rows = a.contact_angle_rows;
   d.sweep_speed = std::max(d.sweep_speed, a.sweep_speed);
   if (!a.wall_viscosity.empty()) d.wall_viscosity = wall_viscosity_named(a.wall_viscosity);

@@ -52,6 +52,9 @@ struct DropletImpact {
   // > 0: artificial_viscosity is alpha at R/dx = this, and alpha goes with R/dx from there, so that
   // alpha h c / 8 is the same at every resolution (0: alpha is artificial_viscosity at every R/dx)
   int artificial_viscosity_cells = 0;
+  // false: the hold acts on finer lattices only, and a coarser one keeps artificial_viscosity (the
+  // paper's studies: held at R/dx = 8, alpha 0.04, Hu's 1 m/s drop splashed to 6.06 R_d, past 2 m/s's 5.04)
+  bool artificial_viscosity_held_coarser = true;
   SurfaceForce surface_force = SurfaceForce::shepard;  // closure of eq. 22-23 (ModelOptions)
   DensityDiffusionForm density_diffusion = DensityDiffusionForm::molteni_colagrossi;  // eq. 17 or Antuono's
   WallViscosity wall_viscosity = WallViscosity::approaching_only;  // eq. 9 against the wall (ModelOptions)
@@ -63,13 +66,14 @@ struct DropletImpact {
 };
 
 // A coefficient given at R/dx = held_cells, run at R/dx = cells: scaled by cells / held_cells where
-// held_cells > 0, so that the coefficient times h is the same at every resolution.
-constexpr double held_at(double coefficient, int cells, int held_cells) {
-  return held_cells > 0 ? coefficient * cells / held_cells : coefficient;
+// held_cells > 0, so that the coefficient times h is the same at every resolution; with coarser =
+// false only where cells > held_cells.
+constexpr double held_at(double coefficient, int cells, int held_cells, bool coarser = true) {
+  return held_cells > 0 && (coarser || cells > held_cells) ? coefficient * cells / held_cells : coefficient;
 }
 // eq. 9's alpha and the particle shifting's A as d runs.
 constexpr double artificial_viscosity_alpha(const DropletImpact& d) {
-  return held_at(d.artificial_viscosity, d.cells, d.artificial_viscosity_cells);
+  return held_at(d.artificial_viscosity, d.cells, d.artificial_viscosity_cells, d.artificial_viscosity_held_coarser);
 }
 constexpr double particle_shifting_A(const DropletImpact& d) { return held_at(d.particle_shifting, d.cells, d.particle_shifting_cells); }
 
@@ -164,6 +168,11 @@ inline DropletImpact hu_case(double speed, int cells = 20) {
   d.ice.enabled = true;
   // eq. 9 both ways at half strength: the paper's switch lifts the sliding lamella off the wall (Model decisions)
   d.wall_viscosity = WallViscosity::symmetric;
+  // eq. 9's viscosity alpha h c / 8 of the paper's alpha at R/dx = 20 on every finer lattice, so that a
+  // finer run resolves the same liquid: 20 -> 40 then moves beta_max by -2.5 to -4.7 %, not +4.4 to +10.4 %
+  // (README, the paper's studies). Coarser lattices keep alpha = 0.1.
+  d.artificial_viscosity_cells = 20;
+  d.artificial_viscosity_held_coarser = false;
   return d;
 }
 
@@ -176,6 +185,8 @@ inline DropletImpact chen_case() {
   d.wall_width = 20.0; d.wall_layers = 5;
   d.ice.enabled = true;
   d.wall_viscosity = WallViscosity::symmetric;  // as hu_case: the bottom layer lies on the wall
+  d.artificial_viscosity_cells = 16;  // as hu_case, at the paper's spacing: finer lattices resolve its liquid
+  d.artificial_viscosity_held_coarser = false;
   return d;
 }
 

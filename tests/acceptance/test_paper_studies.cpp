@@ -265,7 +265,8 @@ TEST_CASE("Chen et al.: in the bottom layer freezing runs from the edge to the m
 }
 
 // The same at other resolutions, hidden (30 s): measured inner / outer medians 0.134 / 0.101 s at
-// R/dx = 8, 0.0577 / 0.0456 at 12, 0.0274 / 0.0245 at 20.
+// R/dx = 8, 0.0577 / 0.0456 at 12, 0.0270 / 0.0263 at 20 (alpha 0.125 there, chen_case's held viscosity;
+// with alpha 0.1 0.0274 / 0.0245).
 TEST_CASE("Chen et al.: freezing from the edge at every resolution", "[.][acceptance][paper][resolution]") {
   for (int cells : {8, 12, 20}) {
     const Outcome r = chen_at(cells);

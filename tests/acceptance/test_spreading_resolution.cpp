@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The Hu impact's spreading from R/dx = 20 to 40 (issue 3's goal: below 5 %), with the artificial
-// viscosity held at its R/dx = 20 value, without and with particle shifting held there too. Hidden:
+// viscosity held at its R/dx = 20 value (the studies' default since session 37), without and with
+// particle shifting held there too. Hidden:
 // 6.2 + 6 min on 2 cores (./build/default/tests/rime_acceptance "[spreading-resolution]").
 #include <catch2/catch_test_macros.hpp>
 #include <algorithm>
@@ -14,10 +15,8 @@ namespace {
 // The largest wetted half-width R/R_d through 4 R/U of flow (the heat stage's start in the studies).
 // shifting: A at R/dx = 20, held there as alpha is (0: off).
 double beta_max(double speed, int cells, double shifting = 0.0) {
-  DropletImpact d = hu_case(speed, cells);
+  DropletImpact d = hu_case(speed, cells);  // alpha held at its R/dx = 20 value on finer lattices
   d.heat = false;
-  d.wall_viscosity = WallViscosity::symmetric;
-  d.artificial_viscosity_cells = 20;
   d.particle_shifting = shifting;
   d.particle_shifting_cells = 20;
   RunOptions o = impact_run(d);
@@ -51,7 +50,7 @@ void check_resolution_study(double shifting) {
 // 20 -> 40 moved beta_max by +6.8 / -0.5 / +2.7 / +18.7 %. With alpha held (0.1 at R/dx = 20, 0.2 at 40)
 // and the symmetric wall form, measured 3.693 / 3.966 / 4.078 / 4.407 against 3.599 / 3.845 / 4.043 /
 // 4.198 at 1 / 1.4 / 1.7 / 2 m/s: -2.5 / -3.1 / -0.9 / -4.7 %, rising with speed at both.
-TEST_CASE("Hu spreading changes by less than 5 % from R/dx = 20 to 40 at one artificial viscosity",
+TEST_CASE("Hu spreading changes by less than 5 % from R/dx = 20 to 40 at one artificial viscosity (the studies' default)",
           "[.][acceptance][spreading-resolution]") {
   check_resolution_study(0.0);
 }

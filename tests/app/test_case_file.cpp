@@ -105,6 +105,14 @@ TEST_CASE("the artificial viscosity is read from [numerics] and reaches the mode
   const DropletImpact held = parse("[numerics]\nresolution = 40\nartificial_viscosity_resolution = 20\n");
   CHECK(held.artificial_viscosity_cells == 20);
   CHECK(droplet_on_wall<2>(held).model.alpha_pi == 0.2);
+  // the preset holds alpha on finer lattices only; a file's artificial_viscosity_resolution holds it at every R/dx
+  CHECK(droplet_on_wall<2>(parse("[numerics]\nresolution = 40\n")).model.alpha_pi == 0.2);
+  CHECK(droplet_on_wall<2>(parse("[numerics]\nresolution = 10\n")).model.alpha_pi == 0.1);
+  CHECK(droplet_on_wall<2>(parse("[numerics]\nresolution = 40\nartificial_viscosity_resolution = 0\n")).model.alpha_pi == 0.1);
+  CHECK(droplet_on_wall<2>(parse("[numerics]\nresolution = 10\nartificial_viscosity_resolution = 20\n")).model.alpha_pi == 0.05);
+  CHECK(droplet_on_wall<2>(parse("[numerics]\nresolution = 10\nartificial_viscosity_resolution = 20\nartificial_viscosity_held_coarser = false\n"))
+            .model.alpha_pi == 0.1);
+  CHECK_THAT(error_of("[numerics]\nartificial_viscosity_held_coarser = 1\n"), ContainsSubstring("artificial_viscosity_held_coarser"));
 }
 
 TEST_CASE("the dimensionless alternatives set sigma and mu", "[case-file]") {

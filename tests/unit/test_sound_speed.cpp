@@ -30,23 +30,43 @@ TEST_CASE("every run of a speed sweep has the sweep's one sound speed", "[cases]
   for (double v : {1.0, 1.4, 1.7, 2.0}) CHECK_THAT(droplet_on_wall<2>(hu_case(v, 8)).sound_speed, WithinRel(40.0, 1e-12));
   // the capillary bound still holds where it is larger: a fine lattice's shortest wave
   DropletImpact fine = hu_case(1.0, 400);
+  fine.artificial_viscosity_cells = 0;  // the preset's held alpha would be 2 here
   fine.sigma = 1.0;
   CHECK(droplet_on_wall<2>(fine).sound_speed > 40.0);
 }
 
 // A resolution study at fixed alpha is one of a wall growing less viscous: alpha h c / 8 halves with h.
-// artificial_viscosity_cells holds it at its value at that R/dx instead.
+// artificial_viscosity_cells holds it at its value at that R/dx instead; the paper's studies hold the
+// paper's alpha at R/dx = 20 (Chen's at its 16) on finer lattices and keep it on coarser ones.
 TEST_CASE("the artificial viscosity can be held at one resolution's value", "[cases]") {
   auto viscosity = [](const Case<2>& c) { return c.model.alpha_pi * c.model.h_over_dx * c.dx * c.sound_speed / 8.0; };
   DropletImpact coarse = hu_case(1.0, 20), fine = hu_case(1.0, 40);
+  coarse.artificial_viscosity_cells = fine.artificial_viscosity_cells = 0;  // alpha at every R/dx
+  CHECK(droplet_on_wall<2>(fine).model.alpha_pi == 0.1);
   CHECK_THAT(viscosity(droplet_on_wall<2>(fine)), WithinRel(0.5 * viscosity(droplet_on_wall<2>(coarse)), 1e-12));
   coarse.artificial_viscosity_cells = fine.artificial_viscosity_cells = 20;
   CHECK(droplet_on_wall<2>(coarse).model.alpha_pi == 0.1);
   CHECK_THAT(droplet_on_wall<2>(fine).model.alpha_pi, WithinRel(0.2, 1e-12));
   CHECK_THAT(viscosity(droplet_on_wall<2>(fine)), WithinRel(viscosity(droplet_on_wall<2>(coarse)), 1e-12));
-  DropletImpact too_fine = hu_case(1.0, 400);
-  too_fine.artificial_viscosity_cells = 20;  // alpha 2: beyond eq. 9's range
+  DropletImpact too_fine = hu_case(1.0, 400);  // alpha 2: beyond eq. 9's range
   CHECK_THROWS_WITH(droplet_on_wall<2>(too_fine), Catch::Matchers::ContainsSubstring("alpha at this resolution"));
+}
+
+TEST_CASE("the paper's studies hold the paper's alpha on lattices finer than the paper's", "[cases]") {
+  CHECK(droplet_on_wall<2>(hu_case(1.0, 8)).model.alpha_pi == 0.1);
+  CHECK(droplet_on_wall<2>(hu_case(1.0, 20)).model.alpha_pi == 0.1);
+  CHECK_THAT(droplet_on_wall<2>(hu_case(1.0, 40)).model.alpha_pi, WithinRel(0.2, 1e-12));
+  CHECK_THAT(droplet_on_wall<2>(weber_case(90.0, 2.0, 30)).model.alpha_pi, WithinRel(0.15, 1e-12));
+  CHECK_THAT(droplet_on_wall<2>(copper_case(-15.0, 2.0, 80)).model.alpha_pi, WithinRel(0.4, 1e-12));
+  DropletImpact chen = chen_case();
+  CHECK(droplet_on_wall<2>(chen).model.alpha_pi == 0.1);
+  chen.cells = 8;
+  CHECK(droplet_on_wall<2>(chen).model.alpha_pi == 0.1);
+  chen.cells = 32;
+  CHECK_THAT(droplet_on_wall<2>(chen).model.alpha_pi, WithinRel(0.2, 1e-12));
+  DropletImpact held_everywhere = hu_case(1.0, 8);
+  held_everywhere.artificial_viscosity_held_coarser = true;
+  CHECK_THAT(droplet_on_wall<2>(held_everywhere).model.alpha_pi, WithinRel(0.04, 1e-12));
 }
 
 // The shifting's diffusivity A h |v| halves with h too; particle_shifting_cells holds it as alpha's.
@@ -61,6 +81,7 @@ TEST_CASE("the particle shifting can be held at one resolution's value", "[cases
   CHECK_THAT(diffusivity(droplet_on_wall<2>(fine)), WithinRel(diffusivity(droplet_on_wall<2>(coarse)), 1e-12));
   CHECK(droplet_on_wall<2>(hu_case(1.0, 40)).model.particle_shifting == 0.0);  // unset: the paper's model, off
   DropletImpact too_fine = hu_case(1.0, 400);
+  too_fine.artificial_viscosity_cells = 0;  // else its held alpha, 2, is refused first
   too_fine.particle_shifting = 0.5;
   too_fine.particle_shifting_cells = 20;  // A 10: beyond Skillen et al.'s range
   CHECK_THROWS_WITH(droplet_on_wall<2>(too_fine), Catch::Matchers::ContainsSubstring("particle shifting A at this resolution"));
