@@ -55,6 +55,7 @@ struct RunSummary {
   long steps = 0, particles = 0, checkpoints = 0;
   int cells = 0;                    // R_d / dx as run (a case file may set it)
   double sound_speed = 0.0;         // c of eq. 7 as run, m/s
+  double alpha = 0.0, alpha_viscosity = 0.0;  // eq. 9's alpha as run and its viscosity alpha h c / 8, m^2/s
   int interrupted = 0;              // the signal that stopped the run, 0 if none
   double output_seconds = 0.0;      // writing HDF5, CSV, checkpoints and charts
   double solver_seconds[7] = {};    // StepTimes: neighbours, wall, colour, normal, rates sweeps, update, heat solve

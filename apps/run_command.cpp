@@ -105,6 +105,8 @@ template <int D> RunSummary run_case_in(const RunArgs& a, const DropletImpact& d
   }
   RunSummary r;
   r.sound_speed = c.sound_speed;
+  r.alpha = c.model.alpha_pi;
+  r.alpha_viscosity = c.model.alpha_pi * c.model.h_over_dx * c.dx * c.sound_speed / 8.0;
   r.beta_max = loop.beta_max;
   r.beta_max_connected = loop.beta_max_connected;
   r.extent_max = loop.extent_max;
@@ -268,6 +270,7 @@ int run(const RunArgs& a) {
   fmt::print("  steps                        {}\n", r.steps);
   fmt::print("  particles                    {}\n", r.particles);
   fmt::print("  sound speed                  {:.4g} m/s\n", r.sound_speed);
+  fmt::print("  artificial viscosity alpha   {:.4g} (alpha h c / 8 = {:.3g} m^2/s)\n", r.alpha, r.alpha_viscosity);
   fmt::print("  wall time                    {:.2f} s\n", r.wall_seconds);
   fmt::print("  particle-steps per second    {:.3e}\n", r.wall_seconds > 0 ? r.steps * double(r.particles) / r.wall_seconds : 0.0);
   print_performance(r);
