@@ -106,7 +106,7 @@ template <int D> RunSummary run_case_in(const RunArgs& a, const DropletImpact& d
   RunSummary r;
   r.sound_speed = c.sound_speed;
   r.alpha = c.model.alpha_pi;
-  r.alpha_viscosity = c.model.alpha_pi * c.model.h_over_dx * c.dx * c.sound_speed / 8.0;
+  r.alpha_viscosity = artificial_viscosity_of(c);
   r.beta_max = loop.beta_max;
   r.beta_max_connected = loop.beta_max_connected;
   r.extent_max = loop.extent_max;

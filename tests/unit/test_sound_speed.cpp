@@ -39,15 +39,14 @@ TEST_CASE("every run of a speed sweep has the sweep's one sound speed", "[cases]
 // artificial_viscosity_cells holds it at its value at that R/dx instead; the paper's studies hold the
 // paper's alpha at R/dx = 20 (Chen's at its 16) on finer lattices and keep it on coarser ones.
 TEST_CASE("the artificial viscosity can be held at one resolution's value", "[cases]") {
-  auto viscosity = [](const Case<2>& c) { return c.model.alpha_pi * c.model.h_over_dx * c.dx * c.sound_speed / 8.0; };
   DropletImpact coarse = hu_case(1.0, 20), fine = hu_case(1.0, 40);
   coarse.artificial_viscosity_cells = fine.artificial_viscosity_cells = 0;  // alpha at every R/dx
   CHECK(droplet_on_wall<2>(fine).model.alpha_pi == 0.1);
-  CHECK_THAT(viscosity(droplet_on_wall<2>(fine)), WithinRel(0.5 * viscosity(droplet_on_wall<2>(coarse)), 1e-12));
+  CHECK_THAT(artificial_viscosity_of(droplet_on_wall<2>(fine)), WithinRel(0.5 * artificial_viscosity_of(droplet_on_wall<2>(coarse)), 1e-12));
   coarse.artificial_viscosity_cells = fine.artificial_viscosity_cells = 20;
   CHECK(droplet_on_wall<2>(coarse).model.alpha_pi == 0.1);
   CHECK_THAT(droplet_on_wall<2>(fine).model.alpha_pi, WithinRel(0.2, 1e-12));
-  CHECK_THAT(viscosity(droplet_on_wall<2>(fine)), WithinRel(viscosity(droplet_on_wall<2>(coarse)), 1e-12));
+  CHECK_THAT(artificial_viscosity_of(droplet_on_wall<2>(fine)), WithinRel(artificial_viscosity_of(droplet_on_wall<2>(coarse)), 1e-12));
   DropletImpact too_fine = hu_case(1.0, 400);  // alpha 2: beyond eq. 9's range
   CHECK_THROWS_WITH(droplet_on_wall<2>(too_fine), Catch::Matchers::ContainsSubstring("alpha at this resolution"));
 }
