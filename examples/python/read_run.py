@@ -26,7 +26,7 @@ with h5py.File(sys.argv[1], "r") as f:
             sys.exit(f"{sys.argv[1]}: no dataset /observers/{name}")
     t, beta, frozen = (np.asarray(obs[n]).ravel() for n in ("t", "spreading", "frozen_fraction"))
     print(f"R/dx = {f['case'].attrs['droplet_radius'] / f['case'].attrs['dx']:.0f}, "
-          f"{last['x'].shape[0]} particles")
+          f"{last['x'].shape[0]} particles (wall included)")
     print(f"field snapshots: {len(snapshots)}, the last at t = {last.attrs['t']:.6g} s")
     print(f"observer rows: {t.size}, t = {t[0]:.6g} .. {t[-1]:.6g} s")
     print(f"beta_max (largest spreading, wetted R/R_d): {beta.max():.3f}")
