@@ -12,7 +12,7 @@ target_sources(rime
     neighbours/neighbours.cppm
     fluid/state.cppm fluid/terms.cppm fluid/surface.cppm fluid/fluid.cppm
     thermal/conduction.cppm thermal/phase.cppm thermal/reference.cppm thermal/implicit.cppm thermal/thermal.cppm
-    integrate/options.cppm integrate/solver.cppm integrate/sweeps.cppm integrate/heat_steps.cppm integrate/flow_steps.cppm integrate/integrate.cppm
+    integrate/options.cppm integrate/scheme.cppm integrate/solver.cppm integrate/sweeps.cppm integrate/heat_steps.cppm integrate/flow_steps.cppm integrate/integrate.cppm
     scene/scene.cppm
     observe/observe.cppm
     stepper/generator.cppm stepper/stepper.cppm

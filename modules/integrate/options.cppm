@@ -37,10 +37,6 @@ enum class Integrator { predictor_corrector, verlet };
 // (rime.fluid ArtificialViscosity; README, Model decisions).
 enum class WallViscosity { approaching_only, symmetric };
 
-// The remedy for the impact's particle clusters a rates sweep is compiled with (ModelOptions:
-// artificial_stress > 0 or particle_shifting > 0; at most one).
-enum class AntiClustering { none, artificial_stress, shifting };
-
 // Coefficients of the stable time step (eq. 37 completed as in the paper notes):
 // dt = min(cfl h/(c + |v|max), force sqrt(h/|f|max), viscous rho h^2/mu,
 //          surface sqrt(rho h^3/(2 pi sigma)), heat rho c_p h^2/lambda)

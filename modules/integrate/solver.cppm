@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// rime.integrate:solver: one step is an ordered list of neighbour sweeps (defined in :sweeps), advanced by
+// rime.integrate:solver: one evaluation runs the ordered sweeps of a Scheme (built once from the model
+// options, :scheme; each sweep's loop in :sweeps), and a step is advanced by
 // the predictor-corrector of eq. 35-36 (completed as the midpoint rule: q^{n+1} = 2 qbar^{n+1/2} - q^n)
 // or, for comparing with DualSPHysics, by its Verlet (both in :flow_steps).
 module;
@@ -15,6 +16,7 @@ module;
 #include <vector>
 export module rime.integrate:solver;
 import :options;
+import :scheme;
 import rime.fluid;
 import rime.thermal;
 import rime.kernel;
@@ -98,12 +100,18 @@ public:
 private:
   Context<D> context() const { return {P_, aux_, S_.constants, W0_, inv_rho_}; }
   template <class Pairs> void sweeps(const Pairs& pairs, bool flow);
-  template <class Pairs> void solid_sweep(const Pairs& pairs);
-  template <class Pairs> void colour_sweep(const Pairs& pairs);
-  template <class Pairs> void renormalised_diffusion_sweeps(const Pairs& pairs);
-  template <class Pairs> void normal_sweep(const Pairs& pairs);
-  template <class Curvature, class Pairs> void curvature_sweep(const Pairs& pairs);
-  template <class Interface, bool surface, bool viscous, AntiClustering anti, bool xsph, class Pairs> void rates_sweep(const Pairs& pairs, bool flow);
+  template <class Pairs> void sweep(const SolidSweep<D>&, const Pairs& pairs);
+  template <class Pairs> void sweep(const ColourSweep<D>&, const Pairs& pairs);
+  template <class Pairs> void sweep(const RenormalisedDiffusionSweeps<D>&, const Pairs& pairs);
+  template <class Pairs> void sweep(const NormalSweep<D>&, const Pairs& pairs);
+  template <class Curvature, class Pairs> void sweep(const CurvatureSweep<D, Curvature>&, const Pairs& pairs);
+  template <class Rates, class Pairs> void sweep(const Rates&, const Pairs& pairs, bool flow);
+  // the StepTimes entry a flow sweep's time is booked to
+  double& time_of(const SolidSweep<D>&) { return times_.wall_sweep; }
+  double& time_of(const ColourSweep<D>&) { return times_.colour_sweep; }
+  double& time_of(const RenormalisedDiffusionSweeps<D>&) { return times_.colour_sweep; }
+  double& time_of(const NormalSweep<D>&) { return times_.normal_sweep; }
+  template <class Curvature> double& time_of(const CurvatureSweep<D, Curvature>&) { return times_.normal_sweep; }
   void refresh_pairs() const {
     std::visit([&](const auto& kern) { search_.refresh(P_.x, kern, pairs_); }, kernel_);
     pairs_current_ = true;
@@ -154,6 +162,7 @@ private:
   Particles<D>& P_ = S_.particles;
   AnyKernel<D> kernel_;
   double W0_;
+  Scheme<D> scheme_;
   double lambda_ice_;
   NeighbourSearch<D> search_;
   mutable PairList<D> pairs_;
@@ -183,13 +192,17 @@ template <int D> AnyKernel<D> make_kernel(KernelType type, double h) {
   if (type == KernelType::wendland_c2) return WendlandC2<D>{h};
   return Gaussian<D>{h};
 }
+template <int D> double kernel_value(const AnyKernel<D>& kernel, double r) {
+  return std::visit([&](const auto& k) { return k.W(r); }, kernel);
+}
 }  // namespace detail
 
 template <int D>
 Solver<D>::Solver(SolverSetup<D> setup)
     : S_(std::move(setup)),
       kernel_(detail::make_kernel<D>(S_.options.kernel, S_.constants.h)),
-      W0_(std::visit([](const auto& k) { return k.W(0.0); }, kernel_)),
+      W0_(detail::kernel_value<D>(kernel_, 0.0)),
+      scheme_(make_scheme<D>(S_.options, S_.constants, S_.contact_angle_deg, detail::kernel_value<D>(kernel_, S_.constants.dx))),
       lambda_ice_(S_.options.ice.lambda_ice(S_.wall_conductivity, S_.materials.at(0).lambda_s, S_.impact_speed)),
       search_(std::visit([](const auto& k) { return k.support(); }, kernel_), S_.options.neighbour_skin * S_.constants.h, S_.period,
               S_.origin) {
@@ -206,7 +219,8 @@ template <int D>
 Solver<D>::Solver(SolverSetup<D> setup, const SolverState<D>& st)
     : S_(std::move(setup)),
       kernel_(detail::make_kernel<D>(S_.options.kernel, S_.constants.h)),
-      W0_(std::visit([](const auto& k) { return k.W(0.0); }, kernel_)),
+      W0_(detail::kernel_value<D>(kernel_, 0.0)),
+      scheme_(make_scheme<D>(S_.options, S_.constants, S_.contact_angle_deg, detail::kernel_value<D>(kernel_, S_.constants.dx))),
       lambda_ice_(S_.options.ice.lambda_ice(S_.wall_conductivity, S_.materials.at(0).lambda_s, S_.impact_speed)),
       search_(std::visit([](const auto& k) { return k.support(); }, kernel_), S_.options.neighbour_skin * S_.constants.h, S_.period,
               S_.origin),
@@ -245,48 +259,14 @@ template <int D> void Solver<D>::evaluate(bool flow) {
   else std::visit([&](const auto& kern) { sweeps(CandidatePairs<D, std::decay_t<decltype(kern)>>(search_, kern), flow); }, kernel_);
 }
 
-// The sweeps of one evaluation, in order, over the cached pairs or straight from the candidates.
+// The scheme's sweeps, in order, over the cached pairs or straight from the candidates; the heat stage
+// runs the rates sweep alone.
 template <int D> template <class Pairs> void Solver<D>::sweeps(const Pairs& pairs, bool flow) {
-  const auto& k = S_.constants;
-  if (flow) {
-    { const Stopwatch watch(times_.wall_sweep); solid_sweep(pairs); }
-    // the correction matrices, smoothed colour and normals serve kernel correction and surface tension
-    // only, and particle shifting, which keeps to the free surface where the normals say it is near;
-    // Antuono's delta-SPH takes L_i for its gradients (its two sweeps are timed with the colour sweep)
-    const bool normals = k.sigma > 0.0 || S_.options.particle_shifting > 0.0;
-    const bool renormalised = S_.options.density_diffusion == DensityDiffusionForm::antuono;
-    if (S_.options.kernel_correction || normals || renormalised) {
-      const Stopwatch watch(times_.colour_sweep);
-      colour_sweep(pairs);
-      if (renormalised) renormalised_diffusion_sweeps(pairs);
-    }
-    if (normals) {
-      const Stopwatch watch(times_.normal_sweep);  // normals and, with surface tension, the curvature
-      normal_sweep(pairs);
-      if (k.sigma > 0.0) {
-        switch (S_.options.surface_force) {
-          case SurfaceForce::shepard: curvature_sweep<ShepardCurvature<D>>(pairs); break;
-          case SurfaceForce::consistent: curvature_sweep<ConsistentCurvature<D>>(pairs); break;
-          case SurfaceForce::consistent_normal: curvature_sweep<ConsistentNormalCurvature<D>>(pairs); break;
-        }
-      }
-    }
-  }
+  if (flow)
+    for (const auto& each : scheme_.flow)
+      std::visit([&](const auto& s) { const Stopwatch watch(time_of(s)); sweep(s, pairs); }, each);
   const Stopwatch watch(times_.rates_sweep);
-  // the terms are chosen here, once, not by branches in the pair loop
-  const auto with = [](bool on, auto next) { on ? next(std::true_type{}) : next(std::false_type{}); };
-  with(S_.options.interface == InterfaceConductance::harmonic, [&](auto harmonic) {
-    with(k.sigma > 0.0, [&](auto surface) {
-      with(k.mu > 0.0, [&](auto viscous) {
-        with(S_.options.beta_xsph != 0.0, [&](auto xsph) {
-          using Interface = std::conditional_t<harmonic, HarmonicInterface, ArithmeticInterface>;
-          if (S_.options.particle_shifting > 0.0) rates_sweep<Interface, surface, viscous, AntiClustering::shifting, xsph>(pairs, flow);
-          else if (S_.options.artificial_stress > 0.0) rates_sweep<Interface, surface, viscous, AntiClustering::artificial_stress, xsph>(pairs, flow);
-          else rates_sweep<Interface, surface, viscous, AntiClustering::none, xsph>(pairs, flow);
-        });
-      });
-    });
-  });
+  std::visit([&](const auto& rates) { sweep(rates, pairs, flow); }, scheme_.rates);
 }
 
 }  // namespace rime

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// rime.integrate:sweeps: the neighbour sweeps of one evaluation, in the order Solver::sweeps runs them:
+// rime.integrate:sweeps: how each sweep of a Scheme (rime.integrate:scheme) runs over the particles:
 // walls, correction and colour, normals, curvature, then the rates of every term.
 module;
 #include <cmath>
@@ -11,6 +11,7 @@ module;
 #include <vector>
 export module rime.integrate:sweeps;
 import :options;
+import :scheme;
 import :solver;
 import rime.fluid;
 import rime.thermal;
@@ -19,9 +20,8 @@ import rime.kernel;
 namespace rime {
 
 // Sweep 1, wall and ice particles: Adami pressure and (with surface tension) the wetting colour.
-template <int D> template <class Pairs> void Solver<D>::solid_sweep(const Pairs& pairs) {
+template <int D> template <class Pairs> void Solver<D>::sweep(const SolidSweep<D>& sweep, const Pairs& pairs) {
   const auto c = context();
-  const WallWetting<D> wet{wetting_threshold(S_.contact_angle_deg)};
   std::vector<double> p(P_.size()), colour(P_.size());
   for_each_particle(P_.size(), [&](std::size_t i) {
     if (!is_solid(P_.kind[i])) return;
@@ -33,7 +33,7 @@ template <int D> template <class Pairs> void Solver<D>::solid_sweep(const Pairs&
         if (P_.kind[q.j] != Kind::wall) cover += c.V(q.j) * q.W;
       });
     p[i] = WallPressure<D>::pressure(s);
-    colour[i] = P_.kind[i] == Kind::ice || S_.options.wetting == WettingModel::contact_angle_normal ? 1.0 : wet.colour(cover);
+    colour[i] = P_.kind[i] == Kind::ice || sweep.solid_is_liquid ? 1.0 : sweep.wetting.colour(cover);
   });
   const auto& k = S_.constants;
   for_each_particle_light(P_.size(), [&](std::size_t i) {
@@ -46,10 +46,9 @@ template <int D> template <class Pairs> void Solver<D>::solid_sweep(const Pairs&
 }
 
 // Sweep 2: kernel correction matrices (eq. 11) of liquid particles and the smoothed colour (eq. 19).
-template <int D> template <class Pairs> void Solver<D>::colour_sweep(const Pairs& pairs) {
+template <int D> template <class Pairs> void Solver<D>::sweep(const ColourSweep<D>& sweep, const Pairs& pairs) {
   const auto c = context();
-  const KernelCorrection<D> correction{S_.options.min_correction_eigenvalue};
-  const bool correct = S_.options.kernel_correction, colour = S_.constants.sigma > 0.0 || S_.options.particle_shifting > 0.0;
+  const bool correct = sweep.correct, colour = sweep.colour;
   for_each_particle(P_.size(), [&](std::size_t i) {
     // a wall with only walls around: no liquid particle reads its cbar or wall normal (nor does the
     // observer), so they are left as they were
@@ -68,16 +67,16 @@ template <int D> template <class Pairs> void Solver<D>::colour_sweep(const Pairs
     // next to a wall, its outward normal from the gradient of the wall's Shepard sum, where that sum passes
     // near_wall_cover (on a flat lattice 0.28, 0.043, 0.002 at 0.5, 1.5, 2.5 spacings up: 0.05 takes the
     // bottom row, 0.02 two rows; ModelOptions)
-    aux_.wall_normal[i] = wall_cover > S_.options.near_wall_cover && wall_grad.norm() > 0.0 ? Vec<D>(wall_grad / wall_grad.norm()) : Vec<D>::Zero();
+    aux_.wall_normal[i] = wall_cover > sweep.near_wall_cover && wall_grad.norm() > 0.0 ? Vec<D>(wall_grad / wall_grad.norm()) : Vec<D>::Zero();
     bool fell_back = true;
-    aux_.L[i] = correct && P_.kind[i] == Kind::fluid ? correction.inverse(B, fell_back) : Mat<D>::Identity();
+    aux_.L[i] = correct && P_.kind[i] == Kind::fluid ? sweep.correction.inverse(B, fell_back) : Mat<D>::Identity();
     aux_.cbar[i] = cbar;
   });
 }
 
 // Sweeps 2b and 2c, with Antuono's delta-SPH only: the renormalised density gradient of liquid particles,
 // then the diffusion D_i (RenormalisedDensityDiffusion), which the rates sweep adds to d rho_i/dt.
-template <int D> template <class Pairs> void Solver<D>::renormalised_diffusion_sweeps(const Pairs& pairs) {
+template <int D> template <class Pairs> void Solver<D>::sweep(const RenormalisedDiffusionSweeps<D>& sweep, const Pairs& pairs) {
   const auto c = context();
   aux_.grad_rho.assign(P_.size(), Vec<D>::Zero());
   aux_.density_diffusion.assign(P_.size(), 0.0);
@@ -87,7 +86,7 @@ template <int D> template <class Pairs> void Solver<D>::renormalised_diffusion_s
     for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { g += q.gradW * (c.V(q.j) * (P_.rho[q.j] - P_.rho[i])); });
     aux_.grad_rho[i] = aux_.L[i] * g;
   });
-  const RenormalisedDensityDiffusion<D> diffusion{S_.options.delta};
+  const RenormalisedDensityDiffusion<D> diffusion = sweep.diffusion;
   for_each_particle(P_.size(), [&](std::size_t i) {
     if (P_.kind[i] != Kind::fluid) return;
     double D_i = 0.0;
@@ -98,18 +97,17 @@ template <int D> template <class Pairs> void Solver<D>::renormalised_diffusion_s
 
 // Sweep 3, liquid particles: colour gradient and unit normal (eq. 20-21); with the contact-angle wetting
 // model, also the wall particles at the liquid's edge (WallContactNormal).
-template <int D> template <class Pairs> void Solver<D>::normal_sweep(const Pairs& pairs) {
+template <int D> template <class Pairs> void Solver<D>::sweep(const NormalSweep<D>& sweep, const Pairs& pairs) {
   const auto c = context();
-  const double h = S_.constants.h, theta = S_.contact_angle_deg * pi / 180.0;
-  const bool turn = S_.options.wetting == WettingModel::contact_angle_normal;
-  const bool wall_normals = turn && S_.options.wall_contact_normals;
-  const ContactAngleNormal<D> contact{theta, S_.options.turn_start, S_.options.turn_ramp};
-  const WallContactNormal<D> wall_contact{theta};
+  const double h = S_.constants.h;
+  const bool turn = sweep.turn, wall_normals = sweep.wall_normals;
+  const ContactAngleNormal<D> contact = sweep.contact;
+  const WallContactNormal<D> wall_contact = sweep.wall_contact;
   for_each_particle(P_.size(), [&](std::size_t i) {
     Vec<D> n = Vec<D>::Zero(), nhat = Vec<D>::Zero();
     if (P_.kind[i] == Kind::fluid) {
       for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { n += ColourGradient<D>{}(c, q); });
-      nhat = ColourGradient<D>::unit(n, h, S_.options.normal_threshold);
+      nhat = ColourGradient<D>::unit(n, h, sweep.normal_threshold);
       if (turn && !nhat.isZero() && !aux_.wall_normal[i].isZero()) {
         nhat = contact(nhat, aux_.wall_normal[i]);
         n = nhat * n.norm();
@@ -130,9 +128,9 @@ template <int D> template <class Pairs> void Solver<D>::normal_sweep(const Pairs
 }
 
 // Sweep 3b, liquid particles with a valid normal: curvature and surface-tension acceleration (eq. 22-23).
-template <int D> template <class Curvature, class Pairs> void Solver<D>::curvature_sweep(const Pairs& pairs) {
+template <int D> template <class Curvature, class Pairs> void Solver<D>::sweep(const CurvatureSweep<D, Curvature>& sweep, const Pairs& pairs) {
   const auto c = context();
-  const Curvature curvature{};
+  const Curvature curvature = sweep.curvature;
   for_each_particle(P_.size(), [&](std::size_t i) {
     if (P_.kind[i] != Kind::fluid || aux_.nhat[i].isZero()) { aux_.surface[i] = Vec<D>::Zero(); return; }
     typename Curvature::Sum s;
@@ -141,46 +139,41 @@ template <int D> template <class Curvature, class Pairs> void Solver<D>::curvatu
   });
 }
 
-// Sweep 4: the rates of density, velocity and enthalpy (eq. 12-17, 22-28, 6/14).
-// Laminar viscosity only where mu > 0, surface tension only where sigma > 0, eq. 34 only where beta != 0.
-template <int D> template <class Interface, bool surface, bool viscous, AntiClustering anti, bool xsph, class Pairs> void Solver<D>::rates_sweep(const Pairs& pairs, bool flow) {
+// Sweep 4: the rates of density, velocity and enthalpy (eq. 12-17, 22-28, 6/14), with the terms of
+// the sweep's type; in the heat stage (flow false) conduction only.
+template <int D> template <class Rates, class Pairs> void Solver<D>::sweep(const Rates& r, const Pairs& pairs, bool flow) {
   const auto c = context();
-  const auto& o = S_.options;
-  const bool renormalised = o.density_diffusion == DensityDiffusionForm::antuono;  // its D_i is in aux
   const auto optional = [](auto on, auto term) {
     if constexpr (decltype(on)::value) return std::make_tuple(term);
     else return std::tuple<>{};
   };
-  const double inverse_W_dx = 1.0 / std::visit([&](const auto& k) { return k.W(S_.constants.dx); }, kernel_);
-  const ParticleShifting<D> shifting{o.particle_shifting, inverse_W_dx};  // a pair term, and a velocity once summed
   const auto flow_terms = std::tuple_cat(
-      std::make_tuple(Continuity<D>{}, DensityDiffusion<D>{renormalised ? 0.0 : o.delta, S_.constants}, PressureGradient<D>{},
-                      ArtificialViscosity<D>{o.alpha_pi, o.wall_viscosity == WallViscosity::symmetric}),
-      optional(std::bool_constant<viscous>{}, LaminarViscosity<D>{}),
-      optional(std::bool_constant<anti == AntiClustering::artificial_stress>{}, ArtificialStress<D>{o.artificial_stress, inverse_W_dx}),
-      optional(std::bool_constant<anti == AntiClustering::shifting>{}, shifting),
+      std::make_tuple(Continuity<D>{}, r.density_diffusion, PressureGradient<D>{}, r.artificial_viscosity),
+      optional(std::bool_constant<Rates::viscous>{}, LaminarViscosity<D>{}),
+      optional(std::bool_constant<Rates::stress>{}, r.artificial_stress),
+      optional(std::bool_constant<Rates::shifting>{}, r.particle_shifting),
       std::make_tuple(WallRepulsion<D>{}),
-      optional(std::bool_constant<xsph>{}, VelocityCorrection<D>{o.beta_xsph}));
-  const HeatConduction<D, Interface> conduction{};
+      optional(std::bool_constant<Rates::xsph>{}, r.velocity_correction));
+  constexpr bool conducts = Rates::heat != HeatTerms::none;  // held particles too: their rate books the heat they take in
+  constexpr bool work_on = Rates::heat == HeatTerms::conduction_and_work;
+  const HeatConduction<D, typename Rates::Interface> conduction{};
   const WorkTerms<D> work{};
-  const bool heat = o.heat, work_on = o.heat && o.work_terms;
   for_each_particle(P_.size(), [&](std::size_t i) {
     RateSum<D> s;
     const bool liquid = P_.kind[i] == Kind::fluid;
-    const bool conducts = heat;  // held particles too: their rate books the heat they take in
     if (flow && liquid) {
       for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) __attribute__((always_inline)) {
         [&]<std::size_t... t>(std::index_sequence<t...>) __attribute__((always_inline)) {
           (std::get<t>(flow_terms)(c, q, s), ...);
         }(std::make_index_sequence<std::tuple_size_v<decltype(flow_terms)>>{});
-        if (conducts) conduction(c, q, s);
-        if (work_on) work(c, q, s);
+        if constexpr (conducts) conduction(c, q, s);
+        if constexpr (work_on) work(c, q, s);
       });
-      if (renormalised) s.drho += aux_.density_diffusion[i];
+      if (r.renormalised) s.drho += aux_.density_diffusion[i];
       s.dv += S_.constants.g;
-      if constexpr (surface) s.dv += aux_.surface[i];
-      if constexpr (anti == AntiClustering::shifting) s.dx += shifting.velocity(c, i, s);
-    } else if (conducts) {
+      s.dv += aux_.surface[i];  // zero without surface tension
+      if constexpr (Rates::shifting) s.dx += r.particle_shifting.velocity(c, i, s);
+    } else if constexpr (conducts) {
       // between two temperature-held particles nothing evolves, and their fluxes cancel in the heat
       // booked to held particles: most of an isothermal wall has no other pairs
       const bool held = P_.T_held[i];
