@@ -4,6 +4,7 @@
 #include <exception>
 #include <fmt/format.h>
 import rime;
+import rime.verify;
 
 namespace rime::app {
 

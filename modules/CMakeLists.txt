@@ -17,7 +17,6 @@ target_sources(rime
     observe/observe.cppm
     stepper/generator.cppm stepper/stepper.cppm
     cases/cases.cppm
-    verify/verify.cppm
     io/io.cppm
     rime.cppm
   PRIVATE
@@ -25,7 +24,19 @@ target_sources(rime
     integrate/solver_2d.cpp
     integrate/solver_3d.cpp
     stepper/simulate.cpp
-    io/writer.cpp io/checkpoint.cpp
-    verify/fluid_cases.cpp verify/flow_cases.cpp verify/thermal_cases.cpp verify/stage_cases.cpp verify/wetting_cases.cpp verify/reference_tables.cpp verify/registry.cpp verify/signal.cpp
+    io/writer.cpp io/checkpoint.cpp io/case_file.cpp
 )
+# toml++ header-only, in the case-file reader's implementation unit only (Debian's CMake target forces the shared lib)
+find_path(TOMLPP_INCLUDE_DIR toml++/toml.h REQUIRED)
+target_include_directories(rime PRIVATE ${TOMLPP_INCLUDE_DIR})
 target_link_libraries(rime PUBLIC rime_abi Eigen3::Eigen PRIVATE HDF5::HDF5 $<BUILD_INTERFACE:rime_warnings>)
+
+# The verification cases (`rime verify`, the tests): a library of their own, outside the umbrella.
+add_library(rime_verify STATIC)
+target_sources(rime_verify
+  PUBLIC FILE_SET CXX_MODULES BASE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} FILES verify/verify.cppm
+  PRIVATE
+    verify/fluid_cases.cpp verify/flow_cases.cpp verify/thermal_cases.cpp verify/stage_cases.cpp verify/wetting_cases.cpp
+    verify/reference_tables.cpp verify/registry.cpp verify/signal.cpp
+)
+target_link_libraries(rime_verify PUBLIC rime PRIVATE $<BUILD_INTERFACE:rime_warnings>)

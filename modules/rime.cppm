@@ -14,5 +14,4 @@ export import rime.scene;
 export import rime.observe;
 export import rime.stepper;
 export import rime.cases;
-export import rime.verify;
 export import rime.io;

@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <vector>
 import rime;
+import rime.verify;
 
 using namespace rime;
 

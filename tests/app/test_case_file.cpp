@@ -6,17 +6,13 @@
 #include <string_view>
 import rime;
 
-namespace rime::app {
-void apply_case_text(std::string_view content, const std::string& source, DropletImpact& d);  // apps/case_file.cpp
-}
-
 using namespace rime;
 using Catch::Matchers::ContainsSubstring;
 
 namespace {
 DropletImpact parse(std::string_view text) {
   DropletImpact d = hu_case(2.0, 10);
-  app::apply_case_text(text, "case.toml", d);
+  apply_case_text(text, "case.toml", d);
   return d;
 }
 std::string error_of(std::string_view text) {

@@ -7,14 +7,10 @@
 #include <string_view>
 import rime;
 
-namespace rime::app {
-void apply_case_text(std::string_view content, const std::string& source, DropletImpact& d);  // apps/case_file.cpp
-}
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   rime::DropletImpact d = rime::hu_case(2.0, 10);
   try {
-    rime::app::apply_case_text(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.toml", d);
+    rime::apply_case_text(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.toml", d);
     // what the parser accepted must also pass the case's own checks or be refused by them
     if (d.cells <= 12) (void)rime::droplet_on_wall<2>(d);
   } catch (const rime::InputError&) {

@@ -4,6 +4,7 @@
 #include <catch2/catch_test_macros.hpp>
 #include <cmath>
 import rime;
+import rime.verify;
 
 using namespace rime;
 

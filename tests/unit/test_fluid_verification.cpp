@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 import rime;
+import rime.verify;
 
 using namespace rime;
 

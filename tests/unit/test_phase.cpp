@@ -3,6 +3,7 @@
 #include <catch2/matchers/catch_matchers_floating_point.hpp>
 #include <cmath>
 import rime;
+import rime.verify;
 
 using namespace rime;
 using Catch::Matchers::WithinAbs;

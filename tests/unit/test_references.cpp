@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 import rime;
+import rime.verify;
 
 using namespace rime;
 using Catch::Matchers::WithinAbs;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 import rime;
+import rime.verify;
 
 using namespace rime;
 using Catch::Matchers::WithinAbs;

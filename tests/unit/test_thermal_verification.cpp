@@ -3,6 +3,7 @@
 #include <catch2/catch_test_macros.hpp>
 #include <string>
 import rime;
+import rime.verify;
 
 using namespace rime;
 
