@@ -17,7 +17,8 @@ int verify(const VerifyArgs&);
 // A droplet-impact run as the user describes it (command line or case file).
 struct RunArgs {
   std::string preset = "hu";       // hu | chen | copper | weber
-  std::string case_file;           // TOML case file (overrides the preset's values it names)
+  std::string case_file;           // TOML case file: the keys it names replace the preset's values
+  std::vector<std::string> given;  // the options named on the command line ("--velocity"): they replace the file's values
   double velocity = 2.0;           // m/s
   double wall_temperature = -25.0; // C
   double weber = 0.0;              // > 0: set sigma from We = rho v^2 D / sigma
@@ -63,6 +64,7 @@ struct RunSummary {
   // the observers at each row of run.csv written by this process (a resumed run: from its resume on)
   std::vector<double> t, spreading, frozen_fraction;
   double flow_end = 0.0;            // s, the last flow-stage snapshot's time
+  std::vector<std::string> resolved_case;  // "name = value (source)", every parameter of the case as run
 };
 // `stop`: polled after every step; non-zero ends the run with a checkpoint (the signal number).
 RunSummary run_case(const RunArgs&, const std::string& stem, const volatile std::sig_atomic_t* stop = nullptr);

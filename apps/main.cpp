@@ -8,6 +8,7 @@
 #include <vector>
 #include <fmt/format.h>
 import rime;
+import rime.verify;
 
 namespace {
 // "> 0", for the options whose 0 would read as "not given"; a value that is no number is left to the
@@ -64,6 +65,14 @@ void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
       ->check(CLI::Range(1, 2));
 }
 
+// The options named on the command line, by their long names: they replace a case file's values.
+std::vector<std::string> given_options(const CLI::App* c) {
+  std::vector<std::string> given;
+  for (const CLI::Option* option : c->get_options())
+    if (option->count() > 0) given.push_back(option->get_name());
+  return given;
+}
+
 // The command line of a run, as saved in its checkpoint, parsed again to rebuild its case.
 rime::app::RunArgs parse_saved_run(const std::vector<std::string>& command) {
   CLI::App app{"saved run"};
@@ -72,6 +81,7 @@ rime::app::RunArgs parse_saved_run(const std::vector<std::string>& command) {
   add_checkpoint_options(&app, r);
   std::vector<std::string> reversed(command.rbegin(), command.rend());  // CLI11 takes them last first
   app.parse(reversed);
+  r.given = given_options(&app);
   r.command = command;
   return r;
 }
@@ -119,11 +129,15 @@ int main(int argc, char** argv) {
         run.resume = dir;
         run.out = dir;
       } else {
+        run.given = given_options(r);
         run.command.assign(argv + 2, argv + argc);
       }
       return rime::app::run(run);
     }
-    if (s->parsed()) return rime::app::sweep(sweep);
+    if (s->parsed()) {
+      sweep.base.given = given_options(s);
+      return rime::app::sweep(sweep);
+    }
     if (v->parsed()) return rime::app::verify(verify);
     if (ref->parsed()) { fmt::print("{}", rime::reference_table(table)); return 0; }
   } catch (const rime::InputError& e) {

@@ -7,6 +7,8 @@
 #include <csignal>
 #include <memory>
 #include <optional>
+#include <string_view>
+#include <utility>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -15,9 +17,6 @@
 import rime;
 
 namespace rime::app {
-
-void apply_case_file(const std::string& path, DropletImpact& d);  // case_file.cpp
-WallViscosity wall_viscosity_named(const std::string& name);       // case_file.cpp
 
 namespace {
 // Frozen particles red, liquid blue (mushy in between by liquid fraction), wall grey: the paper's fig. 3;
@@ -40,7 +39,9 @@ template <int D> void cloud_chart(const Snapshot<D>& s, const std::string& path,
   write_svg_particles(path, fmt::format("t = {:.4g} s: frozen (red) and liquid (blue)", s.t), x, y, colour, 0.5 * dx);
 }
 
-DropletImpact impact_from(const RunArgs& a) {
+bool given(const RunArgs& a, std::string_view option) { return std::find(a.given.begin(), a.given.end(), option) != a.given.end(); }
+
+DropletImpact preset_of(const RunArgs& a) {
   DropletImpact d;
   if (a.preset == "hu") d = hu_case(a.velocity, a.resolution);
   else if (a.preset == "chen") { d = chen_case(); d.cells = a.resolution; }
@@ -49,7 +50,15 @@ DropletImpact impact_from(const RunArgs& a) {
   else throw InputError("case '" + a.preset + "' is not one of hu, chen, copper, weber");
   if (a.preset == "hu" || a.preset == "weber") d.wall_temperature = a.wall_temperature;
   if (a.weber > 0.0) d.sigma = sigma_for_weber(d, a.weber);
-  if (!a.case_file.empty()) apply_case_file(a.case_file, d);
+  return d;
+}
+
+// The command line over the case file: the options it names, then a sweep's variable, then the switches.
+void apply_options(const RunArgs& a, DropletImpact& d) {
+  if (given(a, "--velocity")) d.speed = a.velocity;
+  if (given(a, "--resolution")) d.cells = a.resolution;
+  if (given(a, "--wall-temperature")) d.wall_temperature = a.wall_temperature;
+  if (given(a, "--weber")) d.sigma = sigma_for_weber(d, a.weber);
   if (a.swept == "velocity") d.speed = a.swept_value;
   else if (a.swept == "wall_temperature") d.wall_temperature = a.swept_value;
   else if (a.swept == "weber") d.sigma = sigma_for_weber(d, a.swept_value);
@@ -65,7 +74,46 @@ DropletImpact impact_from(const RunArgs& a) {
   if (a.contact_angle_rows > 0) d.contact_angle_rows = a.contact_angle_rows;
   d.sweep_speed = std::max(d.sweep_speed, a.sweep_speed);
   if (!a.wall_viscosity.empty()) d.wall_viscosity = wall_viscosity_named(a.wall_viscosity);
-  return d;
+}
+
+// The parameter each option names (case_parameters' names), so an option that repeats the file's or
+// the preset's value still reads as the source.
+constexpr std::pair<std::string_view, std::string_view> option_parameters[] = {
+    {"--velocity", "droplet.speed"}, {"--resolution", "numerics.resolution"}, {"--wall-temperature", "wall.temperature"},
+    {"--weber", "surface.sigma"}, {"--physical-ice", "ice.correction"}, {"--flow-only", "run.heat"},
+    {"--particle-shifting", "numerics.particle_shifting"}, {"--particle-shifting-resolution", "numerics.particle_shifting_resolution"},
+    {"--artificial-viscosity", "numerics.artificial_viscosity"},
+    {"--artificial-viscosity-resolution", "numerics.artificial_viscosity_resolution"},
+    {"--contact-angle-rows", "surface.contact_angle_rows"}, {"--wall-viscosity", "numerics.wall_viscosity"}};
+
+bool named_by_option(const RunArgs& a, std::string_view parameter) {
+  for (const auto& [option, name] : option_parameters)
+    if (name == parameter && given(a, option)) return true;
+  return false;
+}
+
+// The case as run: the preset, the case file's keys over it, the command line over both; and where each
+// parameter came from: the last of the three that named or changed it.
+struct ResolvedCase {
+  DropletImpact impact;
+  std::vector<ResolvedParameter> parameters;
+};
+ResolvedCase resolve(const RunArgs& a) {
+  const DropletImpact preset = preset_of(a);
+  DropletImpact file = preset;
+  std::vector<std::string> in_file;
+  if (!a.case_file.empty()) apply_case_file(a.case_file, file, &in_file);
+  const auto named_in_file = [&](const std::string& name) { return std::find(in_file.begin(), in_file.end(), name) != in_file.end(); };
+  ResolvedCase r{file, {}};
+  apply_options(a, r.impact);
+  const auto from_preset = case_parameters(preset), from_file = case_parameters(file), as_run = case_parameters(r.impact);
+  for (std::size_t k = 0; k < as_run.size(); ++k) {
+    const auto& p = as_run[k];
+    const char* source = p.value != from_file[k].value || named_by_option(a, p.name) ? "flag"
+                       : from_file[k].value != from_preset[k].value || named_in_file(p.name) ? "file" : "preset";
+    r.parameters.push_back({p.name, p.value, source});
+  }
+  return r;
 }
 
 // The loop's own variables, saved in a checkpoint in this order.
@@ -83,7 +131,9 @@ struct LoopState {
 }  // namespace
 
 namespace {
-template <int D> RunSummary run_case_in(const RunArgs& a, const DropletImpact& d, const std::string& stem, const volatile std::sig_atomic_t* stop) {
+template <int D>
+RunSummary run_case_in(const RunArgs& a, const ResolvedCase& resolved, const std::string& stem, const volatile std::sig_atomic_t* stop) {
+  const DropletImpact& d = resolved.impact;
   const Case<D> c = droplet_on_wall<D>(d);
   RunOptions o = impact_run(d, a.t_end);
   if (a.flow_until > 0.0) o.flow_until = a.flow_until;
@@ -103,7 +153,9 @@ template <int D> RunSummary run_case_in(const RunArgs& a, const DropletImpact& d
   } else {
     writer = std::make_unique<RunWriter<D>>(a.out, stem, c);
   }
+  writer->write_parameters(resolved.parameters);
   RunSummary r;
+  for (const auto& p : resolved.parameters) r.resolved_case.push_back(fmt::format("{} = {} ({})", p.name, p.value, p.source));
   r.sound_speed = c.sound_speed;
   r.alpha = c.model.alpha_pi;
   r.alpha_viscosity = artificial_viscosity_of(c);
@@ -218,11 +270,12 @@ void write_curve_plots(const std::string& stem, const std::string& what, const s
 }
 
 RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile std::sig_atomic_t* stop) {
-  const DropletImpact d = impact_from(a);
+  const ResolvedCase resolved = resolve(a);
+  const DropletImpact& d = resolved.impact;
   require(d.wall_temperature < 0.0, "wall temperature", d.wall_temperature, "< 0 C for a freezing study");
   require(a.t_end > 0.0, "t_end", a.t_end, "> 0 s");
   require(a.dimensions == 2 || a.dimensions == 3, "dimensions", a.dimensions, "2 or 3");
-  return a.dimensions == 3 ? run_case_in<3>(a, d, stem, stop) : run_case_in<2>(a, d, stem, stop);
+  return a.dimensions == 3 ? run_case_in<3>(a, resolved, stem, stop) : run_case_in<2>(a, resolved, stem, stop);
 }
 
 namespace {
@@ -259,6 +312,8 @@ int run(const RunArgs& a) {
   if (a.resume.empty())  // a resumed run has this process's rows only: its curves are in run.csv
     write_curve_plots(a.out + "/run", "case " + (a.case_file.empty() ? a.preset : a.case_file),
                       {{a.dimensions == 3 ? "rime (3-D)" : "rime (2-D)", &r}}, !a.flow_only);
+  fmt::print("\ncase as run (where each value came from: preset, file or flag)\n");
+  for (const auto& line : r.resolved_case) fmt::print("  {}\n", line);
   fmt::print("\nsummary\n");
   fmt::print("  beta_max (wetted R/R_d)      {:.3f}\n", r.beta_max);
   fmt::print("  the same, connected band     {:.3f}\n", r.beta_max_connected);

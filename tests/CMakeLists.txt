@@ -4,7 +4,7 @@ include(Catch)
 
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(rime_unit ${unit_sources})
-target_link_libraries(rime_unit PRIVATE rime Catch2::Catch2WithMain HDF5::HDF5 rime_warnings)
+target_link_libraries(rime_unit PRIVATE rime rime_verify Catch2::Catch2WithMain HDF5::HDF5 rime_warnings)
 # Labels by Catch2 tag group (Catch2 3.7's catch_discover_tests has no ADD_TAGS_AS_LABELS): "unit" for
 # the fast tests, "verification" for the model's verification cases; the asan preset runs "unit".
 catch_discover_tests(rime_unit TEST_SPEC "~[verification]" WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
@@ -15,7 +15,7 @@ catch_discover_tests(rime_unit TEST_SPEC "[verification]" WORKING_DIRECTORY ${CM
 file(GLOB acceptance_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/acceptance/*.cpp)
 if(acceptance_sources)
   add_executable(rime_acceptance ${acceptance_sources})
-  target_link_libraries(rime_acceptance PRIVATE rime Catch2::Catch2WithMain rime_warnings)
+  target_link_libraries(rime_acceptance PRIVATE rime rime_verify Catch2::Catch2WithMain rime_warnings)
   target_compile_definitions(rime_acceptance PRIVATE RIME_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   catch_discover_tests(rime_acceptance WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS acceptance)
 endif()
@@ -23,7 +23,7 @@ endif()
 # The app's case-file parser.
 if(RIME_BUILD_APPS)
   add_executable(rime_app_tests app/test_case_file.cpp)
-  target_link_libraries(rime_app_tests PRIVATE rime_case_file Catch2::Catch2WithMain rime_warnings)
+  target_link_libraries(rime_app_tests PRIVATE rime Catch2::Catch2WithMain rime_warnings)
   catch_discover_tests(rime_app_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS unit)
 endif()
 
@@ -50,6 +50,12 @@ endif()
 if(RIME_BUILD_APPS)
   add_test(NAME app_run_flow_only COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/run_flow_only.sh $<TARGET_FILE:rime_app> ${CMAKE_CURRENT_BINARY_DIR}/run_flow_only)
   set_tests_properties(app_run_flow_only PROPERTIES LABELS "app" TIMEOUT 120)
+  add_test(NAME app_run_case_sources COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/run_case_sources.sh $<TARGET_FILE:rime_app>
+           ${CMAKE_CURRENT_BINARY_DIR}/run_case_sources ${PROJECT_SOURCE_DIR}/cases)
+  set_tests_properties(app_run_case_sources PROPERTIES LABELS "app" TIMEOUT 120)
+  add_test(NAME app_python_example COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/python_example.sh $<TARGET_FILE:rime_app>
+           ${CMAKE_CURRENT_BINARY_DIR}/python_example ${PROJECT_SOURCE_DIR}/examples/python/read_run.py)
+  set_tests_properties(app_python_example PROPERTIES LABELS "app" TIMEOUT 120)
   add_test(NAME app_sweep_file COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_file.sh $<TARGET_FILE:rime_app> ${CMAKE_CURRENT_BINARY_DIR}/sweep_file)
   set_tests_properties(app_sweep_file PROPERTIES LABELS "app" TIMEOUT 120)
 endif()
@@ -58,7 +64,7 @@ endif()
 # seeded from the shipped cases, for a bounded time.
 if(RIME_BUILD_FUZZ AND RIME_BUILD_APPS)
   add_executable(rime_fuzz_case_file fuzz/fuzz_case_file.cpp)
-  target_link_libraries(rime_fuzz_case_file PRIVATE rime_case_file)
+  target_link_libraries(rime_fuzz_case_file PRIVATE rime)
   target_link_options(rime_fuzz_case_file PRIVATE -fsanitize=fuzzer)
   set(RIME_FUZZ_SECONDS 60 CACHE STRING "how long CI fuzzes the case-file parser, s")
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)

@@ -3,7 +3,9 @@
 module;
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <vector>
 export module rime.cases;
 export import rime.scene;
 export import rime.particles;
@@ -26,7 +28,7 @@ struct DropletImpact {
   // 1, the default; 2 holds a 120-degree cap at rest but lets a thin lamella's tip run (README)
   int contact_angle_rows = 1;
   // the wall particles at the liquid's edge carry the contact-angle normal too (ModelOptions; false: the
-  // model to session 34)
+  // liquid's bottom row alone)
   bool wall_contact_normals = false;
   double sigma = 0.072;             // N/m
   double viscosity = 1.0e-3;        // mu of the liquid, Pa s
@@ -139,6 +141,59 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   c.model.near_wall_cover = wall_cover_of_rows(d.contact_angle_rows);
   c.model.wall_contact_normals = d.wall_contact_normals;
   return c;
+}
+
+// One parameter of a droplet case under its case-file name ([section] key), its value as text.
+struct CaseParameter {
+  std::string name, value;
+};
+
+namespace detail {
+inline std::string text_of(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.9g", v);
+  return buffer;
+}
+inline std::string text_of(bool v) { return v ? "true" : "false"; }
+}  // namespace detail
+
+// Every parameter of d, in case-file order: what the run summary and run.h5 list as the resolved case.
+// Two are not case-file keys: run.heat (false: --flow-only) and run.sweep_speed (a velocity sweep's
+// fastest speed, which sets the sound speed of all its runs).
+inline std::vector<CaseParameter> case_parameters(const DropletImpact& d) {
+  using detail::text_of;
+  const auto named = [](auto value, const char* a, const char* b) { return std::string(value ? a : b); };
+  const char* forms[] = {"shepard", "consistent", "consistent_normal"};
+  return {{"droplet.radius", text_of(d.radius)},
+          {"droplet.speed", text_of(d.speed)},
+          {"droplet.temperature", text_of(d.droplet_temperature)},
+          {"droplet.viscosity", text_of(d.viscosity)},
+          {"wall.material", d.wall_material.name},
+          {"wall.temperature", text_of(d.wall_temperature)},
+          {"wall.model", named(d.wall_model == WallModel::conducting, "conducting", "isothermal")},
+          {"wall.width", text_of(d.wall_width)},
+          {"wall.layers", text_of(static_cast<double>(d.wall_layers))},
+          {"surface.sigma", text_of(d.sigma)},
+          {"surface.contact_angle", text_of(d.contact_angle_deg)},
+          {"surface.contact_angle_rows", text_of(static_cast<double>(d.contact_angle_rows))},
+          {"surface.wall_contact_normals", text_of(d.wall_contact_normals)},
+          {"ice.correction", text_of(d.ice.enabled)},
+          {"ice.alpha0", text_of(d.ice.alpha0)},
+          {"ice.influence", text_of(d.ice.X)},
+          {"numerics.resolution", text_of(static_cast<double>(d.cells))},
+          {"numerics.sound_speed", text_of(d.sound_speed)},
+          {"numerics.gap", text_of(d.gap)},
+          {"numerics.artificial_viscosity", text_of(d.artificial_viscosity)},
+          {"numerics.artificial_viscosity_resolution", text_of(static_cast<double>(d.artificial_viscosity_cells))},
+          {"numerics.artificial_viscosity_held_coarser", text_of(d.artificial_viscosity_held_coarser)},
+          {"numerics.artificial_stress", text_of(d.artificial_stress)},
+          {"numerics.particle_shifting", text_of(d.particle_shifting)},
+          {"numerics.particle_shifting_resolution", text_of(static_cast<double>(d.particle_shifting_cells))},
+          {"numerics.surface_force", forms[static_cast<int>(d.surface_force)]},
+          {"numerics.density_diffusion", named(d.density_diffusion == DensityDiffusionForm::antuono, "antuono", "molteni_colagrossi")},
+          {"numerics.wall_viscosity", named(d.wall_viscosity == WallViscosity::symmetric, "symmetric", "approaching_only")},
+          {"run.heat", text_of(d.heat)},
+          {"run.sweep_speed", text_of(d.sweep_speed)}};
 }
 
 // The droplet time R_d / U, s (U floored at 0.1 m/s, so a drop set down at rest still has one).

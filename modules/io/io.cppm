@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: MIT
 // rime.io: one HDF5 file per run (case attributes, observer time series, field snapshots) with an
-// XDMF sidecar for ParaView and a CSV of the observers. HDF5 stays behind the interface.
+// XDMF sidecar for ParaView and a CSV of the observers; and the TOML case-file reader. HDF5 and toml++
+// stay behind the interface.
 module;
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 export module rime.io;
 export import rime.stepper;
 import rime.scene;
+import rime.cases;
 
 export namespace rime {
 
@@ -18,6 +21,11 @@ struct WriterState {
   std::vector<std::vector<double>> rows;  // observer rows, observer_columns() order
   std::vector<double> frame_t;            // field snapshots written: time and particle count
   std::vector<double> frame_n;
+};
+
+// One parameter of the resolved case, and where its value came from (preset, file or flag).
+struct ResolvedParameter {
+  std::string name, value, source;
 };
 
 template <int D> class RunWriter {
@@ -36,6 +44,9 @@ public:
 
   void write_observers(const Snapshot<D>& s);  // one row of the time series
   void write_fields(const Snapshot<D>& s);     // one particle snapshot (also writes its observer row)
+  // The resolved case: /parameters/value and /parameters/source, one string attribute a parameter
+  // (kept as they are in a file that already has them: a resumed run's)
+  void write_parameters(const std::vector<ResolvedParameter>& parameters);
   void close();
   std::string h5_path() const;
   std::string xdmf_path() const;
@@ -59,6 +70,16 @@ template <int D> void save_checkpoint(const std::string& path, const Checkpoint<
 template <int D> Checkpoint<D> load_checkpoint(const std::string& path, CheckpointExtras* extras = nullptr);
 // The command line saved in a checkpoint (to rebuild its case before loading it).
 std::vector<std::string> checkpoint_command(const std::string& path);
+
+// A case file (TOML: [droplet], [wall], [surface], [ice], [numerics]; see cases/*.toml) applied over `d`:
+// the keys it names replace d's values. Throws InputError naming the file, line, key, value and range.
+// `named`, where given, receives the parameters the file names (case_parameters' names: surface.weber
+// names surface.sigma, droplet.reynolds droplet.viscosity).
+void apply_case_file(const std::string& path, DropletImpact& d, std::vector<std::string>* named = nullptr);
+// The same for a case file's text; `path` names it in errors.
+void apply_case_text(std::string_view content, const std::string& path, DropletImpact& d, std::vector<std::string>* named = nullptr);
+// A WallViscosity by its case-file name, approaching_only or symmetric (the caller has checked the name).
+WallViscosity wall_viscosity_named(const std::string& name);
 
 // The observer columns, in file order, with their units.
 struct Column { const char* name; const char* unit; };

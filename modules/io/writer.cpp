@@ -217,6 +217,22 @@ template <int D> void RunWriter<D>::write_fields(const Snapshot<D>& s) {
   flush();
 }
 
+template <int D> void RunWriter<D>::write_parameters(const std::vector<ResolvedParameter>& parameters) {
+  const hid_t file = impl_->file;
+  if (H5Lexists(file, "parameters", H5P_DEFAULT) > 0) return;
+  const hid_t g = checked(H5Gcreate2(file, "parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group parameters");
+  const hid_t value = checked(H5Gcreate2(g, "value", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group parameters/value");
+  const hid_t source = checked(H5Gcreate2(g, "source", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group parameters/source");
+  for (const auto& p : parameters) {
+    string_attribute(value, p.name, p.value);
+    string_attribute(source, p.name, p.source);
+  }
+  H5Gclose(source);
+  H5Gclose(value);
+  H5Gclose(g);
+  flush();
+}
+
 template <int D> void RunWriter<D>::close() {
   auto& m = *impl_;
   if (m.closed) return;
