@@ -13,7 +13,7 @@ import numpy as np
 if len(sys.argv) != 2:
     sys.exit("usage: read_run.py RUN_DIR/run.h5")
 with h5py.File(sys.argv[1], "r") as f:
-    missing = [g for g in ("case", "fields", "observers") if g not in f]
+    missing = [g for g in ("case", "parameters", "fields", "observers") if g not in f]
     if missing:  # /observers is written when the run closes its output
         sys.exit(f"{sys.argv[1]}: no group {', '.join(missing)} (not a finished rime run?)")
     snapshots = sorted(f["fields"])  # 000000, 000001, ...
@@ -33,3 +33,8 @@ with h5py.File(sys.argv[1], "r") as f:
     print(f"frozen fraction at the end: {frozen[-1]:.4f}, icing time: {obs['icing_time'][-1]:.4g} s")
     fluid = np.asarray(last["kind"]).ravel() != 1  # kind: 0 liquid, 1 wall, 2 ice
     print(f"last snapshot: {fluid.sum()} droplet particles, mean T {np.asarray(last['T'])[fluid].mean():.2f} C")
+    # the case as run: every parameter's value and where it came from (preset, file or flag)
+    value, source = f["parameters/value"].attrs, f["parameters/source"].attrs
+    text = lambda a: a.decode() if isinstance(a, bytes) else str(a)
+    for name in ("numerics.resolution", "droplet.speed", "wall.temperature"):
+        print(f"{name} = {text(value[name])} ({text(source[name])})")
