@@ -108,12 +108,9 @@ template <int D> struct Rates {
 };
 
 // Runs f(i) for every particle, in parallel; f writes only to index i (gather), so results do not
-// depend on the thread count. Chunks of 256 handed to whichever thread is free: on this VM one core is
-// at times slower than the other, and with the chunks dealt round-robin (schedule(static, 256)) the
-// 44k peer-matched step took 8.2-8.3 ms on two threads against 6.5-6.6 ms so, in one window. (With 64
-// the threads wrote the cache lines at chunk boundaries in turn: the 107k paper-config colour sweep took
-// 10 % longer; and libomp 19 formats a string, vsnprintf, for every chunk it hands out: 1.6 % of a Hu
-// run with chunks of 64.)
+// depend on the thread count. Chunks of 256 handed to whichever thread is free, since one core can be
+// slower than the other (docs/performance.md); smaller chunks make the threads write the cache lines at
+// chunk boundaries in turn, and libomp formats a string for every chunk it hands out.
 template <class F> void for_each_particle(std::size_t n, F&& f) {
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) f(i);

@@ -19,9 +19,9 @@ enum class WettingModel { paper, contact_angle_normal };
 // the bottom `rows` liquid rows of a flat lattice (the sum is 0.28, 0.043, 0.002 at 0.5, 1.5, 2.5 spacings)
 constexpr double wall_cover_of_rows(int rows) { return rows >= 2 ? 0.02 : 0.05; }
 // How eq. 22-23's force is closed in a single-phase drop (rime.fluid:surface): shepard, the doubled
-// colour-gradient force with Morris' renormalised curvature (rime up to session 15); consistent, the
-// force along the pressure term's own free-surface gradient with a first-moment corrected curvature;
-// consistent_normal, that curvature and weight along the colour normal (session 18).
+// colour-gradient force with Morris' renormalised curvature; consistent, the force along the pressure
+// term's own free-surface gradient with a first-moment corrected curvature; consistent_normal, that
+// curvature and weight along the colour normal.
 enum class SurfaceForce { shepard, consistent, consistent_normal };
 // delta-SPH's form (rime.fluid DensityDiffusion): the paper's eq. 17 (Molteni & Colagrossi, with
 // Fourtakas et al.'s hydrostatic part taken out), or Antuono et al.'s (2010) with the renormalised
@@ -62,14 +62,14 @@ struct ModelOptions {
   WettingModel wetting = WettingModel::contact_angle_normal;
   SurfaceForce surface_force = SurfaceForce::shepard;  // decided by the contact-angle test (README)
   // ContactAngleNormal's blend: no turn where the normal's lateral part |t| is below turn_start, the
-  // full turn from turn_start + turn_ramp on (0, 0: the full turn everywhere, the earlier model)
+  // full turn from turn_start + turn_ramp on (0, 0: the full turn everywhere)
   double turn_start = 0.02, turn_ramp = 0.06;
   // A liquid particle is next to a wall (its normal turned to the contact angle, its surface force kept
   // out of the wall) where the wall's Shepard sum on it passes this: 0.05 takes the bottom row, 0.02 two
   // rows (contact_angle_rows), which holds a 120-degree cap but lets an R/dx = 20 lamella's tip run (README)
   double near_wall_cover = wall_cover_of_rows(1);
   // true: the wall particles at the liquid's edge carry the contact-angle normal too (WallContactNormal),
-  // which holds a 120-degree cap at rest; false: the liquid's bottom row alone (the model to session 34)
+  // which holds a 120-degree cap at rest; false: the liquid's bottom row alone
   bool wall_contact_normals = false;
   IceConductivityCorrection ice{};
   bool heat = true;                  // energy equation on
