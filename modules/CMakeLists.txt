@@ -10,10 +10,12 @@ target_sources(rime
     particles/materials.cppm
     particles/particles.cppm
     neighbours/neighbours.cppm
+    sph/sph.cppm
     fluid/state.cppm fluid/terms.cppm fluid/surface.cppm fluid/fluid.cppm
-    thermal/conduction.cppm thermal/phase.cppm thermal/reference.cppm thermal/implicit.cppm thermal/thermal.cppm
-    integrate/options.cppm integrate/scheme.cppm integrate/solver.cppm integrate/sweeps.cppm integrate/heat_steps.cppm integrate/flow_steps.cppm integrate/integrate.cppm
+    thermal/fields.cppm thermal/conduction.cppm thermal/phase.cppm thermal/reference.cppm thermal/implicit.cppm thermal/thermal.cppm
+    model/model.cppm
     scene/scene.cppm
+    integrate/options.cppm integrate/scheme.cppm integrate/solver.cppm integrate/sweeps.cppm integrate/heat_steps.cppm integrate/flow_steps.cppm integrate/setup.cppm integrate/integrate.cppm
     observe/observe.cppm
     stepper/generator.cppm stepper/stepper.cppm
     cases/cases.cppm

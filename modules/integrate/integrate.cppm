@@ -7,6 +7,7 @@ export import :solver;
 export import :sweeps;
 export import :heat_steps;
 export import :flow_steps;
+export import :setup;
 
 // Compiled once, in solver_2d.cpp and solver_3d.cpp: an importer does not instantiate the sweeps again (the rates
 // sweep has the 8 term lists of AnyRatesSweep times 3 pair sources).
