@@ -9,17 +9,16 @@ import :state;
 
 export namespace rime {
 
+// A liquid particle's rates, summed over its pairs (the energy's are rime.thermal's HeatSum).
 template <int D> struct RateSum {
-  double drho = 0.0, de = 0.0;
-  double heat = 0.0;  // sum_j G_ij (T_j - T_i), W (W/m in 2-D): de gets heat / m_i once the pairs are summed
+  double drho = 0.0;
   Vec<D> dv = Vec<D>::Zero();
   Vec<D> dx = Vec<D>::Zero();  // correction of the advection velocity (eq. 34)
   Vec<D> gradC = Vec<D>::Zero();  // particle concentration gradient (ParticleShifting)
 };
 
-// 1/(|x_ij|^2 + 0.01 h^2) and 1/((rho_i + rho_j)/2), shared by several terms: written once, the
-// compiler computes each once a pair.
-template <int D> double softened_inverse_r2(const Pair<D>& q, double h) { return 1.0 / (q.xij.squaredNorm() + 0.01 * h * h); }
+// 1/((rho_i + rho_j)/2), shared by several terms (as rime.sph's softened_inverse_r2): written once, the
+// compiler computes it once a pair.
 template <int D> double inverse_mean_density(const Context<D>& c, const Pair<D>& q) {
   return 1.0 / (0.5 * (c.P.rho[q.i] + c.P.rho[q.j]));
 }

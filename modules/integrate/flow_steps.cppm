@@ -102,7 +102,7 @@ template <int D> TimeStepBounds Solver<D>::stable_bounds(bool flow) const {
     if (S_.options.heat && !P_.T_held[i]) {
       const auto& curve = S_.materials[P_.material[i]].curve;
       const double rho_th = P_.m_th[i] / P_.V(i);
-      const double lambda = std::max(aux_.lambda.cold[i], aux_.lambda.warm[i]);
+      const double lambda = std::max(lambda_.cold[i], lambda_.warm[i]);
       diffusivity = std::max(diffusivity, lambda / (rho_th * std::min(curve.c_s, curve.c_l)));
     }
   }

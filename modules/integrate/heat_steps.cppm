@@ -56,9 +56,9 @@ template <int D> void Solver<D>::step_heat_implicit(const ImplicitHeatOptions& o
     const auto started = std::chrono::steady_clock::now();
     const auto mushy = S_.options.mushy_conductivity;
     solve_ = harmonic ? backward_euler_enthalpy<D, HarmonicInterface>(P_, pairs_, S_.materials, lambda_ice_, S_.constants.h, dt, e0_,
-                                                                      aux_.lambda, mushy, o, heat_pattern_)
+                                                                      lambda_, mushy, o, heat_pattern_)
                       : backward_euler_enthalpy<D, ArithmeticInterface>(P_, pairs_, S_.materials, lambda_ice_, S_.constants.h, dt, e0_,
-                                                                        aux_.lambda, mushy, o, heat_pattern_);
+                                                                        lambda_, mushy, o, heat_pattern_);
     times_.heat_solve += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     double dphi = 0.0, dT = 0.0;
     for (std::size_t i = 0; i < P_.size(); ++i) {

@@ -44,7 +44,8 @@ template <int D, class Curvature> struct CurvatureSweep {
   Curvature curvature{};
 };
 template <int D>
-using FlowSweep = std::variant<SolidSweep<D>, ColourSweep<D>, RenormalisedDiffusionSweeps<D>, NormalSweep<D>, CurvatureSweep<D, ShepardCurvature<D>>,
+using FlowSweep = std::variant<SolidSweep<D>, ColourSweep<D>, RenormalisedDiffusionSweeps<D>, NormalSweep<D>,
+                               CurvatureSweep<D, ShepardCurvature<D>>,
                                CurvatureSweep<D, ConsistentCurvature<D>>, CurvatureSweep<D, ConsistentNormalCurvature<D>>>;
 
 enum class HeatTerms { none, conduction, conduction_and_work };
@@ -122,11 +123,12 @@ template <int D> AnyRatesSweep<D> rates_sweep_for(const ModelOptions& o, const F
   return rates_sweep_of<EveryTerm<D, A, HeatTerms::conduction_and_work>>(o, k, inverse_W_dx);
 }
 
-template <int D> void add_surface_sweeps(const ModelOptions& o, const FluidConstants<D>& k, double contact_angle_deg, std::vector<FlowSweep<D>>& flow) {
+template <int D>
+void add_surface_sweeps(const ModelOptions& o, const FluidConstants<D>& k, double contact_angle_deg, std::vector<FlowSweep<D>>& flow) {
   const double theta = contact_angle_deg * pi / 180.0;
   const bool turn = o.wetting == WettingModel::contact_angle_normal;
-  flow.push_back(NormalSweep<D>{o.normal_threshold, turn, turn && o.wall_contact_normals, ContactAngleNormal<D>{theta, o.turn_start, o.turn_ramp},
-                                WallContactNormal<D>{theta}});
+  flow.push_back(NormalSweep<D>{o.normal_threshold, turn, turn && o.wall_contact_normals,
+                                ContactAngleNormal<D>{theta, o.turn_start, o.turn_ramp}, WallContactNormal<D>{theta}});
   if (!(k.sigma > 0.0)) return;
   switch (o.surface_force) {
     case SurfaceForce::shepard: flow.push_back(CurvatureSweep<D, ShepardCurvature<D>>{}); break;

@@ -43,6 +43,7 @@ template <int D> struct SolverState {
   bool pairs_fresh = false;
   std::vector<Vec<D>> neighbour_reference;  // positions of the last candidate-list build
   AuxFields<D> aux;
+  Conductivity lambda;  // the cold sides only: the rest are functions of e
   Rates<D> rates;
   TimeStepBounds bounds;
   std::vector<Vec<D>> v_previous;    // Integrator::verlet: v and rho one step back (else empty)
@@ -55,7 +56,8 @@ public:
   // Continues from a saved state; setup.particles must be the particles saved with it.
   Solver(SolverSetup<D> setup, const SolverState<D>& state);
   SolverState<D> state() const {
-    return {t_, dt_, dt_heat_, heat_to_held_, heat_rate_to_held_, n_, next_reorder_, pairs_fresh_, search_.reference(), aux_, rates_, bounds_, v_previous_, rho_previous_};
+    return {t_, dt_, dt_heat_, heat_to_held_, heat_rate_to_held_, n_, next_reorder_, pairs_fresh_, search_.reference(), aux_, lambda_, rates_,
+            bounds_, v_previous_, rho_previous_};
   }
   Solver(const Solver&) = delete;             // holds a reference into its own setup
   Solver& operator=(const Solver&) = delete;
@@ -78,6 +80,7 @@ public:
   const Particles<D>& particles() const { return P_; }
   Particles<D>& particles() { return P_; }
   const AuxFields<D>& aux() const { return aux_; }
+  const Conductivity& conductivity() const { return lambda_; }
   const Rates<D>& rates() const { return rates_; }
   const TimeStepBounds& bounds() const { return bounds_; }
   const SolverSetup<D>& setup() const { return S_; }
@@ -99,6 +102,7 @@ public:
 
 private:
   Context<D> context() const { return {P_, aux_, S_.constants, W0_, inv_rho_}; }
+  HeatContext<D> heat_context() const { return {P_, lambda_, S_.constants, inv_rho_}; }
   template <class Pairs> void sweeps(const Pairs& pairs, bool flow);
   template <class Pairs> void sweep(const SolidSweep<D>&, const Pairs& pairs);
   template <class Pairs> void sweep(const ColourSweep<D>&, const Pairs& pairs);
@@ -125,7 +129,7 @@ private:
     if (S_.options.heat) update_thermal_fields();
   }
   void update_thermal_fields() {
-    update_thermodynamic_state(P_, S_.materials, aux_.lambda, lambda_ice_, S_.options.mushy_conductivity);
+    update_thermodynamic_state(P_, S_.materials, lambda_, lambda_ice_, S_.options.mushy_conductivity);
   }
   TimeStepBounds stable_bounds(bool flow) const;
   void reorder_by_cell();
@@ -168,6 +172,7 @@ private:
   mutable PairList<D> pairs_;
   mutable bool pairs_current_ = false;  // pairs_ holds the pairs of the current positions
   AuxFields<D> aux_;
+  Conductivity lambda_;
   Rates<D> rates_;
   TimeStepBounds bounds_;
   std::vector<Vec<D>> x0_, v0_;
@@ -208,6 +213,7 @@ Solver<D>::Solver(SolverSetup<D> setup)
               S_.origin) {
   const std::size_t N = P_.size();
   aux_.resize(N);
+  lambda_.resize(N);
   rates_.resize(N);
   require_materials();
   mark_walls_fixed();
@@ -224,15 +230,15 @@ Solver<D>::Solver(SolverSetup<D> setup, const SolverState<D>& st)
       lambda_ice_(S_.options.ice.lambda_ice(S_.wall_conductivity, S_.materials.at(0).lambda_s, S_.impact_speed)),
       search_(std::visit([](const auto& k) { return k.support(); }, kernel_), S_.options.neighbour_skin * S_.constants.h, S_.period,
               S_.origin),
-      aux_(st.aux), rates_(st.rates), bounds_(st.bounds), v_previous_(st.v_previous), rho_previous_(st.rho_previous),
+      aux_(st.aux), lambda_(st.lambda), rates_(st.rates), bounds_(st.bounds), v_previous_(st.v_previous), rho_previous_(st.rho_previous),
       pairs_fresh_(st.pairs_fresh), heat_rate_to_held_(st.heat_rate_to_held), heat_to_held_(st.heat_to_held), t_(st.t), dt_(st.dt),
       dt_heat_(st.dt_heat), n_(st.step), next_reorder_(st.next_reorder) {
   const std::size_t N = P_.size();
-  require(st.neighbour_reference.size() == N && aux_.lambda.size() == N && rates_.de.size() == N,
+  require(st.neighbour_reference.size() == N && lambda_.size() == N && rates_.de.size() == N,
           "saved solver state: particles", N, "equal to the saved state's");
   require_materials();
   aux_.surface.assign(N, Vec<D>::Zero());  // not saved: each flow evaluation computes it before the rates
-  aux_.lambda.resize(N);  // the warm side and the potential are not saved: functions of e, as T, phi and the cold side are
+  lambda_.resize(N);  // the warm side and the potential are not saved: functions of e, as T, phi and the cold side are
   update_thermal_fields();
   mark_walls_fixed();
   search_.build(st.neighbour_reference);  // the same candidate lists, so the same pair order

@@ -28,7 +28,7 @@ template <int D> template <class Pairs> void Solver<D>::sweep(const SolidSweep<D
     typename WallPressure<D>::Sum s;
     double cover = 0.0;
     if (!search_.still(i))  // else only walls around: both sums stay empty
-      for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) {
+      for_each_pair(pairs, P_.x, aux_.L, i, [&](const Pair<D>& q) {
         WallPressure<D>{}(c, q, s);
         if (P_.kind[q.j] != Kind::wall) cover += c.V(q.j) * q.W;
       });
@@ -56,7 +56,7 @@ template <int D> template <class Pairs> void Solver<D>::sweep(const ColourSweep<
     Mat<D> B = Mat<D>::Zero();
     double cbar = colour ? SmoothedColour<D>{}.self(c, i) : 0.0, wall_cover = 0.0;
     Vec<D> wall_grad = Vec<D>::Zero();
-    for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) {
+    for_each_pair(pairs, P_.x, aux_.L, i, [&](const Pair<D>& q) {
       // element by element: Eigen's outer product went through a stack copy of the pair and stalled
       const double Vj = c.V(q.j);
       for (int a = 0; a < D; ++a)
@@ -83,14 +83,14 @@ template <int D> template <class Pairs> void Solver<D>::sweep(const Renormalised
   for_each_particle(P_.size(), [&](std::size_t i) {
     if (P_.kind[i] != Kind::fluid) return;
     Vec<D> g = Vec<D>::Zero();
-    for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { g += q.gradW * (c.V(q.j) * (P_.rho[q.j] - P_.rho[i])); });
+    for_each_pair(pairs, P_.x, aux_.L, i, [&](const Pair<D>& q) { g += q.gradW * (c.V(q.j) * (P_.rho[q.j] - P_.rho[i])); });
     aux_.grad_rho[i] = aux_.L[i] * g;
   });
   const RenormalisedDensityDiffusion<D> diffusion = sweep.diffusion;
   for_each_particle(P_.size(), [&](std::size_t i) {
     if (P_.kind[i] != Kind::fluid) return;
     double D_i = 0.0;
-    for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { diffusion(c, q, D_i); });
+    for_each_pair(pairs, P_.x, aux_.L, i, [&](const Pair<D>& q) { diffusion(c, q, D_i); });
     aux_.density_diffusion[i] = D_i;
   });
 }
@@ -106,7 +106,7 @@ template <int D> template <class Pairs> void Solver<D>::sweep(const NormalSweep<
   for_each_particle(P_.size(), [&](std::size_t i) {
     Vec<D> n = Vec<D>::Zero(), nhat = Vec<D>::Zero();
     if (P_.kind[i] == Kind::fluid) {
-      for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { n += ColourGradient<D>{}(c, q); });
+      for_each_pair(pairs, P_.x, aux_.L, i, [&](const Pair<D>& q) { n += ColourGradient<D>{}(c, q); });
       nhat = ColourGradient<D>::unit(n, h, sweep.normal_threshold);
       if (turn && !nhat.isZero() && !aux_.wall_normal[i].isZero()) {
         nhat = contact(nhat, aux_.wall_normal[i]);
@@ -114,7 +114,7 @@ template <int D> template <class Pairs> void Solver<D>::sweep(const NormalSweep<
       }
     } else if (wall_normals && P_.kind[i] == Kind::wall && !search_.still(i) && !aux_.wall_normal[i].isZero()) {
       double cover = 0.0;  // n: the liquid's Shepard gradient on the wall particle, towards the liquid
-      for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) {
+      for_each_pair(pairs, P_.x, aux_.L, i, [&](const Pair<D>& q) {
         if (P_.kind[q.j] != Kind::fluid) return;
         n += q.gradW * c.V(q.j);
         cover += c.V(q.j) * q.W;
@@ -134,7 +134,7 @@ template <int D> template <class Curvature, class Pairs> void Solver<D>::sweep(c
   for_each_particle(P_.size(), [&](std::size_t i) {
     if (P_.kind[i] != Kind::fluid || aux_.nhat[i].isZero()) { aux_.surface[i] = Vec<D>::Zero(); return; }
     typename Curvature::Sum s;
-    for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { curvature(c, q, s); });
+    for_each_pair(pairs, P_.x, aux_.L, i, [&](const Pair<D>& q) { curvature(c, q, s); });
     aux_.surface[i] = without_push_into_wall<D>(curvature.acceleration(c, i, s), aux_.wall_normal[i]);
   });
 }
@@ -156,18 +156,20 @@ template <int D> template <class Rates, class Pairs> void Solver<D>::sweep(const
       optional(std::bool_constant<Rates::xsph>{}, r.velocity_correction));
   constexpr bool conducts = Rates::heat != HeatTerms::none;  // held particles too: their rate books the heat they take in
   constexpr bool work_on = Rates::heat == HeatTerms::conduction_and_work;
+  const auto hc = heat_context();
   const HeatConduction<D, typename Rates::Interface> conduction{};
   const WorkTerms<D> work{};
   for_each_particle(P_.size(), [&](std::size_t i) {
     RateSum<D> s;
+    HeatSum heat;
     const bool liquid = P_.kind[i] == Kind::fluid;
     if (flow && liquid) {
-      for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) __attribute__((always_inline)) {
+      for_each_pair(pairs, P_.x, aux_.L, i, [&](const Pair<D>& q) __attribute__((always_inline)) {
         [&]<std::size_t... t>(std::index_sequence<t...>) __attribute__((always_inline)) {
           (std::get<t>(flow_terms)(c, q, s), ...);
         }(std::make_index_sequence<std::tuple_size_v<decltype(flow_terms)>>{});
-        if constexpr (conducts) conduction(c, q, s);
-        if constexpr (work_on) work(c, q, s);
+        if constexpr (conducts) conduction(hc, q, heat);
+        if constexpr (work_on) work(hc, q, heat);
       });
       if (r.renormalised) s.drho += aux_.density_diffusion[i];
       s.dv += S_.constants.g;
@@ -177,13 +179,13 @@ template <int D> template <class Rates, class Pairs> void Solver<D>::sweep(const
       // between two temperature-held particles nothing evolves, and their fluxes cancel in the heat
       // booked to held particles: most of an isothermal wall has no other pairs
       const bool held = P_.T_held[i];
-      for_each_pair(pairs, P_.x, aux_, i, [&](const Pair<D>& q) { conduction(c, q, s); },
+      for_each_pair(pairs, P_.x, aux_.L, i, [&](const Pair<D>& q) { conduction(hc, q, heat); },
                     [&](std::size_t j) { return held && P_.T_held[j]; });
     }
     rates_.drho[i] = s.drho;
     rates_.dv[i] = s.dv;
     rates_.dx[i] = liquid ? Vec<D>(P_.v[i] + s.dx) : Vec<D>::Zero();
-    rates_.de[i] = conducts ? s.de + s.heat / P_.m_th[i] : 0.0;
+    rates_.de[i] = conducts ? heat.de + heat.heat / P_.m_th[i] : 0.0;
   });
   double held = 0.0;
   for (std::size_t i = 0; i < P_.size(); ++i)

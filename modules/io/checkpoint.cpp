@@ -57,7 +57,7 @@ template <int D, class Particles, class Solver, class F> void each_array(Particl
   f("particles", "T_held", P.T_held); f("particles", "id", P.id);
   f("solver", "neighbour_reference", s.neighbour_reference);
   f("solver", "L", s.aux.L); f("solver", "c", s.aux.c); f("solver", "cbar", s.aux.cbar); f("solver", "n", s.aux.n);
-  f("solver", "nhat", s.aux.nhat); f("solver", "lambda", s.aux.lambda.cold); f("solver", "wall_normal", s.aux.wall_normal);
+  f("solver", "nhat", s.aux.nhat); f("solver", "lambda", s.lambda.cold); f("solver", "wall_normal", s.aux.wall_normal);
   f("solver", "drho", s.rates.drho); f("solver", "de", s.rates.de); f("solver", "dv", s.rates.dv); f("solver", "dx", s.rates.dx);
 }
 template <class S, class F> void each_scalar(S& s, F&& f) {

@@ -5,7 +5,7 @@ module;
 #include <cstdint>
 #include <vector>
 export module rime.thermal:conduction;
-import rime.fluid;
+import :fields;
 
 export namespace rime {
 
@@ -64,10 +64,10 @@ template <int D, class Interface> struct HeatConduction {
   }
   // G_ij (T_j - T_i) into s.heat, which the sweep divides by m_i once; V from 1/rho and the softened
   // 1/r^2 the viscous terms share, so a pair costs one division here (the harmonic mean).
-  __attribute__((always_inline)) void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+  __attribute__((always_inline)) void operator()(const HeatContext<D>& c, const Pair<D>& q, HeatSum& s) const {
     const auto& P = c.P;
     const double G = geometry(c.V(q.i), c.V(q.j), c.k.h, q);
-    s.heat += G * conductance(P, c.aux.lambda, q) * (P.T[q.j] - P.T[q.i]);
+    s.heat += G * conductance(P, c.lambda, q) * (P.T[q.j] - P.T[q.i]);
   }
 };
 
@@ -75,7 +75,7 @@ template <int D, class Interface> struct HeatConduction {
 // de_i/dt += 1/2 sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) v_ij . grad_i W_ij
 //          - 1/2 sum_j m_j (mu_i + mu_j)/(rho_i rho_j) x_ij . grad_i W_ij / (|x_ij|^2 + 0.01 h^2) |v_ij|^2
 template <int D> struct WorkTerms {
-  void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
+  void operator()(const HeatContext<D>& c, const Pair<D>& q, HeatSum& s) const {
     const auto& P = c.P;
     if (P.kind[q.j] != Kind::fluid) return;
     const Vec<D> vij = P.v[q.i] - P.v[q.j];

@@ -9,7 +9,7 @@ module;
 #include <span>
 #include <vector>
 module rime.thermal;
-import rime.fluid;
+
 
 namespace rime {
 

@@ -5,7 +5,7 @@ module;
 #include <span>
 #include <vector>
 export module rime.thermal:implicit;
-import rime.fluid;
+import :fields;
 import :conduction;
 import :phase;
 

@@ -5,7 +5,7 @@ module;
 #include <cmath>
 #include <vector>
 export module rime.thermal:phase;
-import rime.fluid;
+import :fields;
 
 export namespace rime {
 

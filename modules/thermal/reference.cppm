@@ -4,7 +4,7 @@ module;
 #include <cmath>
 #include <functional>
 export module rime.thermal:reference;
-import rime.fluid;
+import :fields;
 
 export namespace rime {
 

@@ -158,7 +158,7 @@ std::vector<Verification> verify_surface_band(const SurfaceBandParams& p) {
       if (P.kind[i] != Kind::fluid || aux.nhat[i].isZero()) continue;
       ShepardCurvature<2>::Sum a;
       ConsistentCurvature<2>::Sum b;
-      for_each_pair(solver.pairs(), P.x, aux, i, [&](const Pair<2>& q) { ShepardCurvature<2>{}(ctx, q, a); ConsistentCurvature<2>{}(ctx, q, b); });
+      for_each_pair(solver.pairs(), P.x, aux.L, i, [&](const Pair<2>& q) { ShepardCurvature<2>{}(ctx, q, a); ConsistentCurvature<2>{}(ctx, q, b); });
       const double w = ctx.V(i) * aux.n[i].norm();
       shepard -= w * ShepardCurvature<2>::divergence(ctx, i, a);
       consistent -= w * ConsistentCurvature<2>::divergence(b, aux.n[i].norm());
