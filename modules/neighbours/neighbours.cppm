@@ -193,8 +193,35 @@ private:
       for (int a = D - 1; a >= 0; --a) id = id * dims[a] + c[a];
       return id;
     }
+    // f(jj, s) for every particle jj in the 3^D cells around xi, s counting them from 0
+    template <class F> void for_each_near(const Vec<D>& xi, const Vec<D>& period, F&& f) const {
+      std::array<long, D> c0;
+      for (int a = 0; a < D; ++a) c0[a] = coord(xi, a, period);
+      std::array<long, D> d;
+      d.fill(-1);
+      std::uint32_t s = 0;
+      while (true) {
+        std::array<long, D> c;
+        bool inside = true;
+        for (int a = 0; a < D; ++a) {
+          c[a] = c0[a] + d[a];
+          if (period[a] > 0.0) c[a] = (c[a] + dims[a]) % dims[a];
+          inside = inside && c[a] >= 0 && c[a] < dims[a];
+        }
+        if (inside) {
+          const long id = linear(c);
+          for (std::uint32_t k = cell_start[id]; k < cell_start[id + 1]; ++k) f(order[k], s++);
+        }
+        int a = 0;
+        while (a < D && ++d[a] == 2) d[a++] = -1;
+        if (a == D) break;
+      }
+    }
   };
   Grid make_grid(const std::vector<Vec<D>>& x) const;
+  // start_: each particle's count of candidates within reach, then their running sum
+  void count_candidates(const Grid& grid, const std::vector<Vec<D>>& x, std::vector<std::uint64_t>& within);
+  void mark_still();
   bool moved_too_far(const std::vector<Vec<D>>& x) const {
     double worst = 0.0;
 #pragma omp parallel for reduction(max : worst) schedule(static) if (x.size() >= light_loop_threads_from)
@@ -252,51 +279,24 @@ template <int D> typename NeighbourSearch<D>::Grid NeighbourSearch<D>::make_grid
   return g;
 }
 
-template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
+// The counting pass keeps one bit a scanned particle (within reach or not) so that the filling pass
+// reads it instead of computing the distance again: 2-D scans about 160 particles, 3-D about 2000,
+// whose first 512 keep their bit.
+template <int D> constexpr std::uint32_t kept_words = D == 2 ? 4 : 8;
+
+template <int D>
+void NeighbourSearch<D>::count_candidates(const Grid& grid, const std::vector<Vec<D>>& x, std::vector<std::uint64_t>& within) {
   const std::size_t n = x.size();
   const double reach2 = (radius_ + skin_) * (radius_ + skin_);
-  const Grid grid = make_grid(x);
-  const auto& dims = grid.dims;
-  const auto& cell_start = grid.cell_start;
-  const auto& order = grid.order;
-  auto coord = [&](const Vec<D>& xi, int a) { return grid.coord(xi, a, period_); };
-  auto linear = [&](const std::array<long, D>& c) { return grid.linear(c); };
-  // f(jj, s) for every particle jj in the cells around i, s counting them from 0
-  auto scan = [&](std::size_t i, auto&& f) {
-    std::array<long, D> c0;
-    for (int a = 0; a < D; ++a) c0[a] = coord(x[i], a);
-    std::array<long, D> d; d.fill(-1);
-    std::uint32_t s = 0;
-    while (true) {
-      std::array<long, D> c;
-      bool inside = true;
-      for (int a = 0; a < D; ++a) {
-        c[a] = c0[a] + d[a];
-        if (period_[a] > 0.0) c[a] = (c[a] + dims[a]) % dims[a];
-        inside = inside && c[a] >= 0 && c[a] < dims[a];
-      }
-      if (inside) {
-        const long id = linear(c);
-        for (std::uint32_t k = cell_start[id]; k < cell_start[id + 1]; ++k) f(order[k], s++);
-      }
-      int a = 0;
-      while (a < D && ++d[a] == 2) d[a++] = -1;
-      if (a == D) break;
-    }
-  };
-  auto within_reach = [&](std::size_t i, std::uint32_t jj) { return jj != i && separation(x[i], x[jj]).squaredNorm() < reach2; };
-  // The counting pass keeps one bit a scanned particle (within reach or not) so that the filling pass
-  // reads it instead of computing the distance again: 2-D scans about 160 particles, 3-D about 2000,
-  // whose first 512 keep their bit.
-  constexpr std::uint32_t words = D == 2 ? 4 : 8, kept_bits = 64 * words;
-  std::vector<std::uint64_t> within(n * words, 0);
+  constexpr std::uint32_t words = kept_words<D>, kept_bits = 64 * words;
+  within.assign(n * words, 0);
   start_.assign(n + 1, 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t count = 0;
     std::uint64_t* bits = within.data() + i * words;
-    scan(i, [&](std::uint32_t jj, std::uint32_t s) {
-      const bool in = within_reach(i, jj);
+    grid.for_each_near(x[i], period_, [&](std::uint32_t jj, std::uint32_t s) {
+      const bool in = jj != i && separation(x[i], x[jj]).squaredNorm() < reach2;
       count += in;
       if (s < kept_bits) bits[s / 64] |= std::uint64_t{in} << (s % 64);
     });
@@ -309,19 +309,34 @@ template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
                              " candidate neighbours, more than " + std::to_string(most_candidates) + " (h/dx too large, or particles piled up)");
     start_[i + 1] += start_[i];
   }
+}
+
+template <int D> void NeighbourSearch<D>::mark_still() {
+  const std::size_t n = start_.size() - 1;
+  still_.assign(fixed_.size() == n ? n : 0, 0);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t i = 0; i < still_.size(); ++i)
+    still_[i] = fixed_[i] && std::all_of(cand_.begin() + start_[i], cand_.begin() + start_[i + 1], [&](std::uint32_t jj) { return fixed_[jj] != 0; });
+}
+
+template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {
+  const std::size_t n = x.size();
+  const double reach2 = (radius_ + skin_) * (radius_ + skin_);
+  const Grid grid = make_grid(x);
+  std::vector<std::uint64_t> within;
+  count_candidates(grid, x, within);
+  constexpr std::uint32_t words = kept_words<D>, kept_bits = 64 * words;
   cand_.resize(start_[n]);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t k = start_[i];
     const std::uint64_t* bits = within.data() + i * words;
-    scan(i, [&](std::uint32_t jj, std::uint32_t s) {
-      if (s < kept_bits ? (bits[s / 64] >> (s % 64)) & 1 : within_reach(i, jj)) cand_[k++] = jj;
+    grid.for_each_near(x[i], period_, [&](std::uint32_t jj, std::uint32_t s) {
+      const bool in = s < kept_bits ? (bits[s / 64] >> (s % 64)) & 1 : jj != i && separation(x[i], x[jj]).squaredNorm() < reach2;
+      if (in) cand_[k++] = jj;
     });
   }
-  still_.assign(fixed_.size() == n ? n : 0, 0);
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::size_t i = 0; i < still_.size(); ++i)
-    still_[i] = fixed_[i] && std::all_of(cand_.begin() + start_[i], cand_.begin() + start_[i + 1], [&](std::uint32_t jj) { return fixed_[jj] != 0; });
+  mark_still();
   x0_ = x;
   ++builds_;
 }

@@ -7,6 +7,7 @@ module;
 #include <limits>
 #include <optional>
 #include <type_traits>
+#include <utility>
 #include <span>
 #include <string>
 #include <vector>
@@ -63,15 +64,67 @@ template <int D> std::vector<std::uint8_t> detached_particles(const Solver<D>& s
   return reached;
 }
 
+// The domain a run may not leave: the initial bounding box grown by its own size on every side.
+template <int D> std::pair<Vec<D>, Vec<D>> domain_of(const Particles<D>& P, double dx) {
+  Vec<D> lo = P.x[0], hi = lo;
+  for (const auto& x : P.x) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+  const Vec<D> grow = Vec<D>::Constant(std::max((hi - lo).maxCoeff(), dx));
+  return {lo - grow, hi + grow};
+}
+
+// The snapshot of the solver's current state, with the observers `obs` completed by the energies
+// that need the case; returns them.
+template <int D>
+Observables fill_snapshot(Snapshot<D>& snap, const Solver<D>& solver, StepperState& st, const Case<D>& c, bool any_wall,
+                          const Observables& obs) {
+  const auto& P = solver.particles();
+  snap.t = solver.time(); snap.dt = solver.dt(); snap.step = solver.steps(); snap.stage = st.stage;
+  snap.x = P.x; snap.v = P.v; snap.rho = P.rho; snap.p = P.p; snap.T = P.T; snap.phi = P.phi; snap.kind = P.kind; snap.id = P.id;
+  snap.obs = obs;
+  snap.obs.heat_to_wall = solver.heat_to_held();
+  const auto& k = solver.setup().constants;
+  snap.obs.potential_energy = potential_energy(P, k.g);
+  snap.obs.surface_energy = surface_energy(P, solver.aux().cbar, k.h, k.sigma, c.contact_angle_deg,
+                                           any_wall ? snap.obs.spreading * c.reference.droplet_radius : 0.0);
+  snap.obs.icing_time = st.icing_time;
+  snap.solver = &solver;
+  snap.stepper = &st;
+  return snap.obs;
+}
+
+// The heat stage starts once the liquid has settled (kinetic energy at settle_fraction of its peak),
+// at flow_until, or once the spreading has stopped growing for spreading_hold.
+inline bool heat_stage_due(const StepperState& st, const RunOptions& o, double t, double kinetic_energy) {
+  const bool spread_out = o.spreading_hold > 0.0 && t - st.spreading_grew_at >= o.spreading_hold;
+  return (t >= o.settle_after && kinetic_energy <= o.settle_fraction * st.ke_peak) || t >= o.flow_until || spread_out;
+}
+
+template <int D> void step_stage(Solver<D>& solver, const StepperState& st, const RunOptions& o) {
+  if (st.stage == Stage::flow) solver.step(o.t_end);
+  else if (o.heat_scheme == HeatScheme::implicit) solver.step_heat_implicit(o.implicit, o.t_end);
+  else solver.step_heat_only(o.t_end);
+}
+
+// The peaks and times the stepper follows from step to step.
+template <int D> void track(StepperState& st, const RunOptions& o, const Case<D>& c, double t, const Observables& obs) {
+  st.ke_peak = std::max(st.ke_peak, obs.kinetic_energy);
+  if (obs.spreading > st.spreading_peak + c.dx / std::max(c.reference.droplet_radius, c.dx)) {
+    st.spreading_peak = obs.spreading;
+    st.spreading_grew_at = t;
+  }
+  if (std::isnan(st.icing_time) && obs.frozen_fraction >= o.icing_threshold) st.icing_time = t;
+}
+
+inline bool output_due(const StepperState& st, const RunOptions& o, double t, long step, bool stop) {
+  return o.every <= 0.0 || t >= st.next_output - 1e-12 * o.t_end || (o.every_steps > 0 && step % o.every_steps == 0) || stop ||
+         t >= o.t_end;
+}
+
 template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::type_identity_t<std::optional<Checkpoint<D>>> resume) {
   require(o.t_end > 0.0 && std::isfinite(o.t_end), "t_end", o.t_end, "> 0 s");
   require(o.every >= 0.0, "every", o.every, ">= 0 s");
   SolverSetup<D> setup = make_setup(c);
-  // the domain: the initial bounding box grown by its own size on every side
-  Vec<D> lo = setup.particles.x[0], hi = lo;
-  for (const auto& x : setup.particles.x) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
-  const Vec<D> grow = Vec<D>::Constant(std::max((hi - lo).maxCoeff(), c.dx));
-  lo -= grow; hi += grow;
+  const auto [lo, hi] = domain_of(setup.particles, c.dx);
   StepperState st;
   if (resume) {
     require(resume->particles.size() == setup.particles.size(), "checkpoint particles", resume->particles.size(),
@@ -81,44 +134,23 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
   }
   Solver<D> solver = resume ? Solver<D>(std::move(setup), resume->solver) : Solver<D>(std::move(setup));
   const auto& P = solver.particles();
-
   Snapshot<D> snap;
   const bool any_wall = std::any_of(P.kind.begin(), P.kind.end(), [](Kind k) { return k == Kind::wall; });
   const bool heat_stage = o.heat_stage && c.model.heat;
   const Vec<D> reach = wall_reach(P, c.reference.axis, c.dx);
   auto observed = [&] { return observe(P, c.reference, c.dx, reach, st.detached.empty() ? nullptr : &st.detached); };
-  // `obs`: the observers of the current state if the loop has them already
-  auto fill = [&](const Observables& obs) {
-    snap.t = solver.time(); snap.dt = solver.dt(); snap.step = solver.steps(); snap.stage = st.stage;
-    snap.x = P.x; snap.v = P.v; snap.rho = P.rho; snap.p = P.p; snap.T = P.T; snap.phi = P.phi; snap.kind = P.kind; snap.id = P.id;
-    snap.obs = obs;
-    snap.obs.heat_to_wall = solver.heat_to_held();
-    const auto& k = solver.setup().constants;
-    snap.obs.potential_energy = potential_energy(P, k.g);
-    snap.obs.surface_energy = surface_energy(P, solver.aux().cbar, k.h, k.sigma, c.contact_angle_deg,
-                                             any_wall ? snap.obs.spreading * c.reference.droplet_radius : 0.0);
-    snap.obs.icing_time = st.icing_time;
-    snap.solver = &solver;
-    snap.stepper = &st;
-    return snap.obs;
-  };
-  Observables obs = fill(observed());
+  Observables obs = fill_snapshot(snap, solver, st, c, any_wall, observed());
   if (!resume) {
     st.ke_peak = obs.kinetic_energy;
     st.next_output = o.every;
     co_yield snap;
   }
   while (solver.time() < o.t_end && solver.steps() < o.max_steps) {
-    const bool spread_out = o.spreading_hold > 0.0 && solver.time() - st.spreading_grew_at >= o.spreading_hold;
-    if (st.stage == Stage::flow && heat_stage &&
-        ((solver.time() >= o.settle_after && obs.kinetic_energy <= o.settle_fraction * st.ke_peak) ||
-         solver.time() >= o.flow_until || spread_out)) {
+    if (st.stage == Stage::flow && heat_stage && heat_stage_due(st, o, solver.time(), obs.kinetic_energy)) {
       st.stage = Stage::heat;
       if (any_wall) st.detached = detached_particles(solver);
     }
-    if (st.stage == Stage::flow) solver.step(o.t_end);
-    else if (o.heat_scheme == HeatScheme::implicit) solver.step_heat_implicit(o.implicit, o.t_end);
-    else solver.step_heat_only(o.t_end);
+    step_stage(solver, st, o);
     if (st.dt_first == 0.0) st.dt_first = solver.dt();
     std::string failure;  // co_yield may not appear in a handler
     try {
@@ -128,24 +160,17 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
     }
     if (!failure.empty()) {
       solver.undo_step();
-      fill(observed());
+      fill_snapshot(snap, solver, st, c, any_wall, observed());
       snap.failure = failure;
       co_yield snap;
       throw InstabilityError(failure);
     }
     obs = observed();
-    st.ke_peak = std::max(st.ke_peak, obs.kinetic_energy);
-    if (obs.spreading > st.spreading_peak + c.dx / std::max(c.reference.droplet_radius, c.dx)) {
-      st.spreading_peak = obs.spreading;
-      st.spreading_grew_at = solver.time();
-    }
-    if (std::isnan(st.icing_time) && obs.frozen_fraction >= o.icing_threshold) st.icing_time = solver.time();
+    track(st, o, c, solver.time(), obs);
     const bool stop = obs.frozen_fraction >= o.stop_frozen_fraction;
-    const bool due = o.every <= 0.0 || solver.time() >= st.next_output - 1e-12 * o.t_end ||
-                     (o.every_steps > 0 && solver.steps() % o.every_steps == 0) || stop || solver.time() >= o.t_end;
-    if (due) {
+    if (output_due(st, o, solver.time(), solver.steps(), stop)) {
       while (st.next_output <= solver.time()) st.next_output += o.every > 0.0 ? o.every : o.t_end;
-      fill(obs);
+      fill_snapshot(snap, solver, st, c, any_wall, obs);
       co_yield snap;
     }
     if (stop) break;

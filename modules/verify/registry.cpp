@@ -38,10 +38,15 @@ std::vector<Verification> surface_cases(const std::string& base, SurfaceForce f,
   }
   return {};
 }
-}  // namespace
 
-std::vector<Verification> run_verification(const std::string& name, double scale, const std::string& data_dir) {
-  auto cells = [scale](int n) { return static_cast<int>(std::lround(n * scale)); };
+// The cells of a case at `scale` times its CI resolution.
+struct Cells {
+  double scale;
+  int operator()(int n) const { return static_cast<int>(std::lround(n * scale)); }
+};
+
+// The fluid and surface cases; empty for another name.
+std::vector<Verification> fluid_verification(const std::string& name, Cells cells) {
   if (name == "hydrostatic") return verify_hydrostatic({.cells = cells(20)});
   if (name == "surface-band") return verify_surface_band({.cells = cells(20)});
   if (name == "surface-band-settled") {
@@ -72,6 +77,11 @@ std::vector<Verification> run_verification(const std::string& name, double scale
     }
     return v;
   }
+  return {};
+}
+
+// The impact and flow cases; empty for another name.
+std::vector<Verification> flow_verification(const std::string& name, Cells cells, const std::string& data_dir) {
   if (name == "film-at-rest") return {verify_film_at_rest({.layers = 2}), verify_film_at_rest({.layers = 4})};
   if (name == "momentum")
     return {verify_momentum({.cells = cells(15)}), verify_momentum({.cells = cells(15), .surface_tension = true}),
@@ -91,6 +101,11 @@ std::vector<Verification> run_verification(const std::string& name, double scale
   if (name == "time-order")
     return {verify_time_order({.cells = cells(10)}), verify_time_order({.cells = cells(10), .integrator = Integrator::verlet}),
             verify_time_order({.cells = cells(10), .integrator = Integrator::verlet, .verlet_joins = 40})};
+  return {};
+}
+
+// The heat and phase-change cases; empty for another name.
+std::vector<Verification> thermal_verification(const std::string& name, Cells cells) {
   if (name == "contact-temperature")
     return {verify_contact_temperature({.metal = "aluminium", .cells = cells(5)}), verify_contact_temperature({.metal = "copper", .cells = cells(5)}),
             verify_contact_temperature({.metal = "aluminium", .harmonic = false, .cells = cells(5)})};
@@ -119,6 +134,15 @@ std::vector<Verification> run_verification(const std::string& name, double scale
   }
   if (name == "heat-schemes") return {verify_heat_schemes({.cells = cells(6)})};
   if (name == "latent-plateau") return {verify_latent_plateau(cells(20))};
+  return {};
+}
+}  // namespace
+
+std::vector<Verification> run_verification(const std::string& name, double scale, const std::string& data_dir) {
+  const Cells cells{scale};
+  if (auto v = fluid_verification(name, cells); !v.empty()) return v;
+  if (auto v = flow_verification(name, cells, data_dir); !v.empty()) return v;
+  if (auto v = thermal_verification(name, cells); !v.empty()) return v;
   throw InputError("unknown verification case '" + name + "'");
 }
 
