@@ -85,35 +85,74 @@ rime::app::RunArgs parse_saved_run(const std::vector<std::string>& command) {
   r.command = command;
   return r;
 }
+
+// Each subcommand's arguments, bound to its options, and the subcommand, which says whether it was named.
+struct CommandLine {
+  rime::app::RunArgs run;
+  rime::app::SweepArgs sweep;
+  rime::app::VerifyArgs verify;
+  std::string table;
+  CLI::App* run_command = nullptr;
+  CLI::App* sweep_command = nullptr;
+  CLI::App* verify_command = nullptr;
+  CLI::App* reference_command = nullptr;
+};
+
+// The options bind to `c`'s members: `c` outlives the parse.
+void add_subcommands(CLI::App& app, CommandLine& c) {
+  auto* r = c.run_command = app.add_subcommand("run", "run one droplet impact to complete freezing; writes HDF5 + XDMF + CSV");
+  add_run_options(r, c.run);
+  add_checkpoint_options(r, c.run);
+  r->add_option("--resume", c.run.resume, "continue the run whose checkpoint.h5 is in DIR (its other options are the saved ones)")
+      ->check(CLI::ExistingDirectory);
+
+  auto* s = c.sweep_command = app.add_subcommand("sweep", "run a study and plot icing time and maximum spreading against it");
+  add_run_options(s, c.sweep.base);
+  s->add_option("--vary", c.sweep.vary, "velocity=1,1.4,1.7,2 | wall_temperature=-15,-25,-35 | weber=...")->required();
+  s->add_option("--data", c.sweep.data_dir, "reference data directory");
+
+  auto* v = c.verify_command = app.add_subcommand("verify", "run the verification cases against theory and experiment");
+  v->add_option("names", c.verify.names, "cases to run (default: all but early-spreading-3d, contact-angle-long[-symmetric|-two-rows|-wall-normals], oscillation-damping and the *-consistent and *-consistent-normal ones)");
+  v->add_option("--scale", c.verify.scale, "resolution multiplier")->check(CLI::Range(0.25, 16.0));
+  v->add_option("--data", c.verify.data_dir, "reference data directory")->check(CLI::ExistingDirectory);
+
+  auto* ref = c.reference_command = app.add_subcommand("reference", "print a reference table computed by the library (the CSVs in data/)");
+  ref->add_option("name", c.table, "stefan | contact-temperature")->required()->check(CLI::IsMember({"stefan", "contact-temperature"}));
+}
+
+// A resumed run takes its options from its checkpoint, so that it continues the case it began with.
+int run_or_resume(CommandLine& c, int argc, char** argv) {
+  if (!c.run.resume.empty()) {
+    if (argc > 4) throw rime::InputError("--resume DIR takes no other options: the run continues with its saved ones");
+    const std::string dir = c.run.resume;
+    c.run = parse_saved_run(rime::checkpoint_command(dir + "/checkpoint.h5"));
+    c.run.resume = dir;
+    c.run.out = dir;
+  } else {
+    c.run.given = given_options(c.run_command);
+    c.run.command.assign(argv + 2, argv + argc);
+  }
+  return rime::app::run(c.run);
+}
+
+// Throws rime::InputError for bad input, other exceptions for a failed run: main makes them exit codes.
+int run_subcommand(CommandLine& c, int argc, char** argv) {
+  if (c.run_command->parsed()) return run_or_resume(c, argc, argv);
+  if (c.sweep_command->parsed()) {
+    c.sweep.base.given = given_options(c.sweep_command);
+    return rime::app::sweep(c.sweep);
+  }
+  if (c.verify_command->parsed()) return rime::app::verify(c.verify);
+  if (c.reference_command->parsed()) { fmt::print("{}", rime::reference_table(c.table)); return 0; }
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"rime: SPH simulation of water droplets hitting a cold wall, spreading and freezing"};
   app.require_subcommand(1);
-
-  rime::app::RunArgs run;
-  auto* r = app.add_subcommand("run", "run one droplet impact to complete freezing; writes HDF5 + XDMF + CSV");
-  add_run_options(r, run);
-  add_checkpoint_options(r, run);
-  r->add_option("--resume", run.resume, "continue the run whose checkpoint.h5 is in DIR (its other options are the saved ones)")
-      ->check(CLI::ExistingDirectory);
-
-  rime::app::SweepArgs sweep;
-  auto* s = app.add_subcommand("sweep", "run a study and plot icing time and maximum spreading against it");
-  add_run_options(s, sweep.base);
-  s->add_option("--vary", sweep.vary, "velocity=1,1.4,1.7,2 | wall_temperature=-15,-25,-35 | weber=...")->required();
-  s->add_option("--data", sweep.data_dir, "reference data directory");
-
-  rime::app::VerifyArgs verify;
-  auto* v = app.add_subcommand("verify", "run the verification cases against theory and experiment");
-  v->add_option("names", verify.names, "cases to run (default: all but early-spreading-3d, contact-angle-long[-symmetric|-two-rows|-wall-normals], oscillation-damping and the *-consistent and *-consistent-normal ones)");
-  v->add_option("--scale", verify.scale, "resolution multiplier")->check(CLI::Range(0.25, 16.0));
-  v->add_option("--data", verify.data_dir, "reference data directory")->check(CLI::ExistingDirectory);
-
-  std::string table;
-  auto* ref = app.add_subcommand("reference", "print a reference table computed by the library (the CSVs in data/)");
-  ref->add_option("name", table, "stefan | contact-temperature")->required()->check(CLI::IsMember({"stefan", "contact-temperature"}));
-
+  CommandLine c;
+  add_subcommands(app, c);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -121,25 +160,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
-    if (r->parsed()) {
-      if (!run.resume.empty()) {
-        if (argc > 4) throw rime::InputError("--resume DIR takes no other options: the run continues with its saved ones");
-        const std::string dir = run.resume;
-        run = parse_saved_run(rime::checkpoint_command(dir + "/checkpoint.h5"));
-        run.resume = dir;
-        run.out = dir;
-      } else {
-        run.given = given_options(r);
-        run.command.assign(argv + 2, argv + argc);
-      }
-      return rime::app::run(run);
-    }
-    if (s->parsed()) {
-      sweep.base.given = given_options(s);
-      return rime::app::sweep(sweep);
-    }
-    if (v->parsed()) return rime::app::verify(verify);
-    if (ref->parsed()) { fmt::print("{}", rime::reference_table(table)); return 0; }
+    return run_subcommand(c, argc, argv);
   } catch (const rime::InputError& e) {
     fmt::print(stderr, "rime: {}\n", e.what());
     return 2;
@@ -147,5 +168,4 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "rime: {}\n", e.what());
     return 1;
   }
-  return 0;
 }

@@ -131,29 +131,39 @@ struct LoopState {
 }  // namespace
 
 namespace {
-template <int D>
-RunSummary run_case_in(const RunArgs& a, const ResolvedCase& resolved, const std::string& stem, const volatile std::sig_atomic_t* stop) {
-  const DropletImpact& d = resolved.impact;
-  const Case<D> c = droplet_on_wall<D>(d);
+RunOptions run_options(const RunArgs& a, const DropletImpact& d) {
   RunOptions o = impact_run(d, a.t_end);
   if (a.flow_until > 0.0) o.flow_until = a.flow_until;
   if (a.flow_times > 0.0) o.flow_until = a.flow_times * droplet_time(d);
   if (a.flow_only) { o.heat_stage = false; o.t_end = o.flow_until; }
-  const std::string checkpoint_path = a.out + "/checkpoint.h5";
+  return o;
+}
+
+// A resumed run continues from its checkpoint: the solver's state, the loop's variables and the output
+// files as they were when it was saved.
+template <int D> struct RunStart {
   std::optional<Checkpoint<D>> resume;
   std::unique_ptr<RunWriter<D>> writer;
   LoopState loop;
-  if (!a.resume.empty()) {
-    CheckpointExtras extras;
-    resume = load_checkpoint<D>(checkpoint_path, &extras);
-    loop = LoopState::from(extras.values);
-    writer = std::make_unique<RunWriter<D>>(a.out, stem, c, extras.writer);
-    if (!a.quiet) fmt::print("  resuming at step {} (t = {:.6e} s) from {}\n", resume->solver.step, resume->solver.t, checkpoint_path);
-    if (!writer->notice().empty()) fmt::print(stderr, "rime: {}\n", writer->notice());
-  } else {
-    writer = std::make_unique<RunWriter<D>>(a.out, stem, c);
+};
+template <int D>
+RunStart<D> start_run(const RunArgs& a, const Case<D>& c, const std::string& stem, const std::string& checkpoint_path) {
+  RunStart<D> start;
+  if (a.resume.empty()) {
+    start.writer = std::make_unique<RunWriter<D>>(a.out, stem, c);
+    return start;
   }
-  writer->write_parameters(resolved.parameters);
+  CheckpointExtras extras;
+  start.resume = load_checkpoint<D>(checkpoint_path, &extras);
+  start.loop = LoopState::from(extras.values);
+  start.writer = std::make_unique<RunWriter<D>>(a.out, stem, c, extras.writer);
+  if (!a.quiet) fmt::print("  resuming at step {} (t = {:.6e} s) from {}\n", start.resume->solver.step, start.resume->solver.t, checkpoint_path);
+  if (!start.writer->notice().empty()) fmt::print(stderr, "rime: {}\n", start.writer->notice());
+  return start;
+}
+
+// A resumed run's maxima start from those of the run before it.
+template <int D> RunSummary summary_at_start(const ResolvedCase& resolved, const Case<D>& c, const LoopState& loop) {
   RunSummary r;
   for (const auto& p : resolved.parameters) r.resolved_case.push_back(fmt::format("{} = {} ({})", p.name, p.value, p.source));
   r.sound_speed = c.sound_speed;
@@ -162,20 +172,97 @@ RunSummary run_case_in(const RunArgs& a, const ResolvedCase& resolved, const std
   r.beta_max = loop.beta_max;
   r.beta_max_connected = loop.beta_max_connected;
   r.extent_max = loop.extent_max;
-  const auto t0 = std::chrono::steady_clock::now();
-  const double wall_before = loop.wall_before;  // wall time of the run before its resume
-  auto wall = [&] { return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  return r;
+}
+
+// The wall time of the run, the part before its resume included.
+struct WallClock {
+  double before = 0.0;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  double operator()() const { return before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+};
+
+template <int D> void record(const Snapshot<D>& s, int cells, RunSummary& r) {
+  r.beta_max = std::max(r.beta_max, s.obs.spreading);
+  r.beta_max_connected = std::max(r.beta_max_connected, s.obs.connected_spreading);
+  r.extent_max = std::max(r.extent_max, s.obs.extent);
+  r.steps = s.step;
+  r.particles = static_cast<long>(s.x.size());
+  r.cells = cells;
+  r.final_frozen = s.obs.frozen_fraction;
+  r.icing_time = s.obs.icing_time;
+  const auto& times = s.solver->times();
+  const double solver_times[] = {times.neighbours, times.wall_sweep, times.colour_sweep, times.normal_sweep,
+                                 times.rates_sweep, times.update, times.heat_solve};
+  std::copy(std::begin(solver_times), std::end(solver_times), r.solver_seconds);
+}
+
+// The loop's flags say which charts are drawn, so that a resumed run does not draw them again.
+template <int D> void chart_milestones(const Snapshot<D>& s, bool last, const std::string& prefix, double dx, LoopState& loop) {
+  if (s.stage == Stage::heat && loop.charted_heat_start == 0.0) {
+    cloud_chart(s, prefix + "_cloud_spread.svg", dx);
+    loop.charted_heat_start = 1.0;
+  }
+  if (s.obs.frozen_fraction >= 0.5 && loop.charted_half == 0.0) {
+    cloud_chart(s, prefix + "_cloud_half_frozen.svg", dx);
+    loop.charted_half = 1.0;
+  }
+  if (last) cloud_chart(s, prefix + "_cloud_final.svg", dx);
+}
+
+// Freezing is slow after the flow stage: the field snapshots then grow further apart and the rows come
+// every ms.
+template <int D> void write_output(const Snapshot<D>& s, bool last, double every, RunWriter<D>& writer, LoopState& loop, RunSummary& r) {
+  const double row_interval = s.stage == Stage::flow ? every / 10.0 : 1e-3;
+  const bool fields = s.t >= loop.next_fields || last, row = fields || s.t >= loop.next_row;
+  if (fields) {
+    writer.write_fields(s);
+    loop.next_fields = s.stage == Stage::flow ? s.t + every : s.t * 1.5 + every;
+  } else if (row) {
+    writer.write_observers(s);
+  }
+  if (row) {
+    loop.next_row = s.t + row_interval;
+    r.t.push_back(s.t);
+    r.spreading.push_back(s.obs.spreading);
+    r.frozen_fraction.push_back(s.obs.frozen_fraction);
+  }
+  if (s.stage == Stage::flow) r.flow_end = s.t;
+}
+
+template <int D> void print_progress(const Snapshot<D>& s, const WallClock& wall) {
+  const double progress = std::max(s.obs.frozen_fraction, s.stage == Stage::flow ? 0.0 : 0.01);
+  // the time to freeze is unknown until freezing is under way
+  const std::string eta = progress > 0.01 ? fmt::format("{:6.1f} s", wall() * (1.0 - progress) / progress) : "     - ";
+  fmt::print("  t = {:9.4e} s  step {:7d}  {:5}  spreading {:5.2f}  frozen {:5.1f} %  wall {:6.1f} s  ETA {}\n", s.t, s.step,
+             s.stage == Stage::flow ? "flow" : "heat", s.obs.spreading, 100.0 * s.obs.frozen_fraction, wall(), eta);
+}
+
+// The loop's variables go with the solver's state, so that a resumed run continues as if never stopped.
+template <int D>
+void save(const Snapshot<D>& s, const RunArgs& a, const std::string& path, const WallClock& wall, RunWriter<D>& writer, LoopState& loop,
+          RunSummary& r) {
+  loop.beta_max = r.beta_max;
+  loop.beta_max_connected = r.beta_max_connected;
+  loop.extent_max = r.extent_max;
+  loop.wall_before = wall();
+  const Stopwatch watch(r.output_seconds);
+  writer.flush();
+  save_checkpoint(path, s.checkpoint(), {a.command, loop.values(), writer.state()});
+  ++r.checkpoints;
+}
+
+template <int D>
+RunSummary run_case_in(const RunArgs& a, const ResolvedCase& resolved, const std::string& stem, const volatile std::sig_atomic_t* stop) {
+  const DropletImpact& d = resolved.impact;
+  const Case<D> c = droplet_on_wall<D>(d);
+  const RunOptions o = run_options(a, d);
+  const std::string checkpoint_path = a.out + "/checkpoint.h5";
+  auto [resume, writer, loop] = start_run(a, c, stem, checkpoint_path);
+  writer->write_parameters(resolved.parameters);
+  RunSummary r = summary_at_start(resolved, c, loop);
+  const WallClock wall{loop.wall_before};
   double next_print = 0.0, next_checkpoint = a.checkpoint_seconds > 0.0 ? a.checkpoint_seconds : 1e300;
-  auto save = [&](const Snapshot<D>& s) {
-    loop.beta_max = r.beta_max;
-    loop.beta_max_connected = r.beta_max_connected;
-    loop.extent_max = r.extent_max;
-    loop.wall_before = wall();
-    const Stopwatch watch(r.output_seconds);
-    writer->flush();
-    save_checkpoint(checkpoint_path, s.checkpoint(), {a.command, loop.values(), writer->state()});
-    ++r.checkpoints;
-  };
   for (const auto& s : simulate(c, o, std::move(resume))) {
     if (!s.failure.empty()) {  // the run is unstable: keep its last good state for inspection
       const Stopwatch watch(r.output_seconds);
@@ -184,60 +271,24 @@ RunSummary run_case_in(const RunArgs& a, const ResolvedCase& resolved, const std
                  s.step, s.t, writer->h5_path());
       continue;  // the generator throws next
     }
-    r.beta_max = std::max(r.beta_max, s.obs.spreading);
-    r.beta_max_connected = std::max(r.beta_max_connected, s.obs.connected_spreading);
-    r.extent_max = std::max(r.extent_max, s.obs.extent);
-    r.steps = s.step;
-    r.particles = static_cast<long>(s.x.size());
-    r.cells = d.cells;
-    r.final_frozen = s.obs.frozen_fraction;
-    r.icing_time = s.obs.icing_time;
+    record(s, d.cells, r);
     const bool last = s.obs.frozen_fraction >= o.stop_frozen_fraction || s.t >= o.t_end;
-    const auto& times = s.solver->times();
-    const double solver_times[] = {times.neighbours, times.wall_sweep, times.colour_sweep, times.normal_sweep,
-                                   times.rates_sweep, times.update, times.heat_solve};
-    std::copy(std::begin(solver_times), std::end(solver_times), r.solver_seconds);
-    std::optional<Stopwatch> output_watch(std::in_place, r.output_seconds);
-    if (s.stage == Stage::heat && loop.charted_heat_start == 0.0) {
-      cloud_chart(s, a.out + "/" + stem + "_cloud_spread.svg", c.dx);
-      loop.charted_heat_start = 1.0;
+    {
+      const Stopwatch watch(r.output_seconds);
+      chart_milestones(s, last, a.out + "/" + stem, c.dx, loop);
+      write_output(s, last, a.every, *writer, loop, r);
     }
-    if (s.obs.frozen_fraction >= 0.5 && loop.charted_half == 0.0) {
-      cloud_chart(s, a.out + "/" + stem + "_cloud_half_frozen.svg", c.dx);
-      loop.charted_half = 1.0;
-    }
-    if (last) cloud_chart(s, a.out + "/" + stem + "_cloud_final.svg", c.dx);
-    const double row_interval = s.stage == Stage::flow ? a.every / 10.0 : 1e-3;
-    const bool fields = s.t >= loop.next_fields || last, row = fields || s.t >= loop.next_row;
-    if (fields) {
-      writer->write_fields(s);
-      loop.next_fields = s.stage == Stage::flow ? s.t + a.every : s.t * 1.5 + a.every;
-    } else if (row) {
-      writer->write_observers(s);
-    }
-    if (row) {
-      loop.next_row = s.t + row_interval;
-      r.t.push_back(s.t);
-      r.spreading.push_back(s.obs.spreading);
-      r.frozen_fraction.push_back(s.obs.frozen_fraction);
-    }
-    if (s.stage == Stage::flow) r.flow_end = s.t;
-    output_watch.reset();
     if (!a.quiet && (wall() >= next_print || last)) {
-      const double progress = std::max(s.obs.frozen_fraction, s.stage == Stage::flow ? 0.0 : 0.01);
-      // the time to freeze is unknown until freezing is under way
-      const std::string eta = progress > 0.01 ? fmt::format("{:6.1f} s", wall() * (1.0 - progress) / progress) : "     - ";
-      fmt::print("  t = {:9.4e} s  step {:7d}  {:5}  spreading {:5.2f}  frozen {:5.1f} %  wall {:6.1f} s  ETA {}\n", s.t, s.step,
-                 s.stage == Stage::flow ? "flow" : "heat", s.obs.spreading, 100.0 * s.obs.frozen_fraction, wall(), eta);
+      print_progress(s, wall);
       next_print = wall() + 2.0;
     }
     if (stop && *stop) {  // SIGINT or SIGTERM: a final checkpoint, the output closed, then out
-      save(s);
+      save(s, a, checkpoint_path, wall, *writer, loop, r);
       r.interrupted = static_cast<int>(*stop);
       break;
     }
     if (!last && ((a.checkpoint_steps > 0 && s.step > 0 && s.step % a.checkpoint_steps == 0) || wall() >= next_checkpoint)) {
-      save(s);
+      save(s, a, checkpoint_path, wall, *writer, loop, r);
       next_checkpoint = wall() + a.checkpoint_seconds;
     }
   }

@@ -92,19 +92,41 @@ void write_gnuplot_script(const std::string& out, const std::string& xlabel, con
     gp << "set output 'sweep_frozen_fraction_gnuplot.svg'\nset xlabel 't, s'\nset ylabel 'frozen fraction'\nset xrange [*:*]\n"
        << curves("column('t')", "frozen_fraction");
 }
-}  // namespace
+// Each run of a sweep, in the order of --vary; a run that threw keeps its message instead of a summary.
+struct SweepRuns {
+  std::vector<RunSummary> results;
+  std::vector<std::string> errors;
+  bool ok(std::size_t k) const { return errors[k].empty(); }
+};
 
-int sweep(const SweepArgs& a) {
-  const auto [name, values] = parse_vary(a.vary);
-  std::filesystem::create_directories(a.base.out);
-  const std::string table = a.base.out + "/sweep.csv";
-  // The runs go to a pool of min(cores, runs) workers, the cores split between them: each run's result
-  // does not depend on its thread count (gather-style sweeps), so the table is the same as a serial sweep's.
+RunArgs swept_run(const SweepArgs& a, const std::string& name, double v, double fastest, bool quiet) {
+  RunArgs r = a.base;
+  if (name == "velocity") r.velocity = v;
+  else if (name == "wall_temperature") r.wall_temperature = v;
+  else r.weber = v;
+  r.swept = name;
+  r.swept_value = v;
+  r.sweep_speed = fastest;
+  r.out = a.base.out + "/" + run_dir(name, v);
+  r.quiet = quiet;
+  r.checkpoint_seconds = 0.0;  // a sweep is rerun, not resumed: each case takes minutes
+  return r;
+}
+
+void print_run(const std::string& name, double v, const RunSummary& s, const std::string& error) {
+  if (!error.empty()) fmt::print("{} = {:g}: failed: {}\n", name, v, error);
+  else
+    fmt::print("{} = {:g}: beta_max {:.3f} (connected band {:.3f}), icing time {}, {:.1f} s wall\n", name, v, s.beta_max, s.beta_max_connected,
+               std::isnan(s.icing_time) ? std::string("not reached") : fmt::format("{:.3f} s", s.icing_time), s.wall_seconds);
+}
+
+// The runs go to a pool of min(cores, runs) workers, the cores split between them: each run's result
+// does not depend on its thread count (gather-style sweeps), so the table is the same as a serial sweep's.
+SweepRuns run_all(const SweepArgs& a, const std::string& name, const std::vector<double>& values) {
   const std::size_t n = values.size();
   const int cores = std::max(1, omp_get_num_procs());
   const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(cores), n));
-  std::vector<RunSummary> results(n);
-  std::vector<std::string> errors(n);
+  SweepRuns runs{std::vector<RunSummary>(n), std::vector<std::string>(n)};
   std::atomic<std::size_t> next{0};
   std::mutex print;
   // one sound speed for a velocity sweep, so that its runs share the artificial viscosity alpha h c / 8
@@ -112,55 +134,55 @@ int sweep(const SweepArgs& a) {
   auto work = [&] {
     omp_set_num_threads(std::max(1, cores / workers));
     for (std::size_t k; (k = next++) < n;) {
-      RunArgs r = a.base;
-      const double v = values[k];
-      if (name == "velocity") r.velocity = v;
-      else if (name == "wall_temperature") r.wall_temperature = v;
-      else r.weber = v;
-      r.swept = name;
-      r.swept_value = v;
-      r.sweep_speed = fastest;
-      r.out = a.base.out + "/" + run_dir(name, v);
-      r.quiet = a.base.quiet || workers > 1;
-      r.checkpoint_seconds = 0.0;  // a sweep is rerun, not resumed: each case takes minutes
+      const RunArgs r = swept_run(a, name, values[k], fastest, a.base.quiet || workers > 1);
       try {
-        results[k] = run_case(r, "run");
+        runs.results[k] = run_case(r, "run");
       } catch (const std::exception& e) {
-        errors[k] = e.what();
+        runs.errors[k] = e.what();
       }
       const std::lock_guard<std::mutex> lock(print);
-      const RunSummary& s = results[k];
-      if (!errors[k].empty()) fmt::print("{} = {:g}: failed: {}\n", name, v, errors[k]);
-      else
-        fmt::print("{} = {:g}: beta_max {:.3f} (connected band {:.3f}), icing time {}, {:.1f} s wall\n", name, v, s.beta_max, s.beta_max_connected,
-                   std::isnan(s.icing_time) ? std::string("not reached") : fmt::format("{:.3f} s", s.icing_time), s.wall_seconds);
+      print_run(name, values[k], runs.results[k], runs.errors[k]);
     }
   };
   std::vector<std::thread> pool;
   for (int w = 1; w < workers; ++w) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
+  return runs;
+}
 
+// A failed run's row keeps its counts; its results are NaN.
+void write_table(const std::string& table, const SweepArgs& a, const std::string& name, const std::vector<double>& values,
+                 const SweepRuns& runs) {
   int cells = a.base.resolution;  // as run: a case file may set it
-  for (std::size_t k = 0; k < n; ++k)
-    if (errors[k].empty() && results[k].cells > 0) cells = results[k].cells;
+  for (std::size_t k = 0; k < values.size(); ++k)
+    if (runs.ok(k) && runs.results[k].cells > 0) cells = runs.results[k].cells;
   std::ofstream csv(table);
   csv << "# rime sweep of case '" << (a.base.case_file.empty() ? a.base.preset : a.base.case_file) << "' over " << name
       << "; R/dx = " << cells << "; units: velocity m/s, wall_temperature C, weber 1, beta_max 1, icing_time s, wall_seconds s, sound_speed m/s, beta_max_connected 1\n"
       << name << ",beta_max,extent_max,icing_time,final_frozen_fraction,steps,particles,wall_seconds,sound_speed,beta_max_connected\n";
-  const std::string model = a.base.dimensions == 3 ? "rime (3-D)" : "rime (2-D)";
-  Series beta{model + (a.base.dimensions == 3 ? ", wetted D/D_0" : ", wetted R/R_d"), {}, {}}, icing{model, {}, {}};
-  for (std::size_t k = 0; k < n; ++k) {
-    const RunSummary& s = results[k];
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const RunSummary& s = runs.results[k];
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    const bool ok = errors[k].empty();
+    const bool ok = runs.ok(k);
     csv << values[k] << ',' << (ok ? s.beta_max : nan) << ',' << (ok ? s.extent_max : nan) << ',' << (ok ? s.icing_time : nan) << ','
         << (ok ? s.final_frozen : nan) << ',' << s.steps << ',' << s.particles << ',' << s.wall_seconds << ',' << s.sound_speed << ','
         << (ok ? s.beta_max_connected : nan) << '\n';
-    beta.x.push_back(values[k]); beta.y.push_back(ok ? s.beta_max : nan);
-    icing.x.push_back(values[k]); icing.y.push_back(ok ? s.icing_time : nan);
   }
   csv.flush();
+}
+
+// The maximum spreading and icing time against the swept variable, the runs' curves, and the gnuplot
+// script that redraws them; the failed runs are gaps.
+void write_plots(const SweepArgs& a, const std::string& name, const std::vector<double>& values, const SweepRuns& runs) {
+  const std::string model = a.base.dimensions == 3 ? "rime (3-D)" : "rime (2-D)";
+  Series beta{model + (a.base.dimensions == 3 ? ", wetted D/D_0" : ", wetted R/R_d"), {}, {}}, icing{model, {}, {}};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const bool ok = runs.ok(k);
+    beta.x.push_back(values[k]); beta.y.push_back(ok ? runs.results[k].beta_max : nan);
+    icing.x.push_back(values[k]); icing.y.push_back(ok ? runs.results[k].icing_time : nan);
+  }
   const std::map<std::string, std::string> label{{"velocity", "impact velocity, m/s"},
                                                  {"wall_temperature", "wall temperature, C"}, {"weber", "Weber number"}};
   std::vector<Series> spread{beta};
@@ -170,16 +192,26 @@ int sweep(const SweepArgs& a) {
   write_svg_plot(a.base.out + "/sweep_icing_time.svg", "icing time, case " + a.base.preset, label.at(name), "icing time, s", {icing});
   std::vector<LabelledRun> done;
   std::vector<std::string> dirs;
-  for (std::size_t k = 0; k < n; ++k)
-    if (errors[k].empty()) {
-      done.push_back({fmt::format("{} = {:g}", name, values[k]), &results[k]});
+  for (std::size_t k = 0; k < values.size(); ++k)
+    if (runs.ok(k)) {
+      done.push_back({fmt::format("{} = {:g}", name, values[k]), &runs.results[k]});
       dirs.push_back(run_dir(name, values[k]));
     }
   write_curve_plots(a.base.out + "/sweep", "case " + a.base.preset, done, !a.base.flow_only);
   write_gnuplot_script(a.base.out, label.at(name), model, done, dirs, !a.base.flow_only);
+}
+}  // namespace
+
+int sweep(const SweepArgs& a) {
+  const auto [name, values] = parse_vary(a.vary);
+  std::filesystem::create_directories(a.base.out);
+  const std::string table = a.base.out + "/sweep.csv";
+  const SweepRuns runs = run_all(a, name, values);
+  write_table(table, a, name, values, runs);
+  write_plots(a, name, values, runs);
   fmt::print("wrote {}, {}/sweep_{{beta_max,icing_time,spreading{}}}.svg\n", table, a.base.out, a.base.flow_only ? "" : ",frozen_fraction");
-  const auto failed = std::count_if(errors.begin(), errors.end(), [](const std::string& e) { return !e.empty(); });
-  if (failed) fmt::print(stderr, "rime: {} of {} runs failed (their rows are NaN)\n", failed, n);
+  const auto failed = std::count_if(runs.errors.begin(), runs.errors.end(), [](const std::string& e) { return !e.empty(); });
+  if (failed) fmt::print(stderr, "rime: {} of {} runs failed (their rows are NaN)\n", failed, values.size());
   return failed ? 1 : 0;
 }
 
