@@ -167,7 +167,7 @@ template <int D> RunSummary summary_at_start(const ResolvedCase& resolved, const
   RunSummary r;
   for (const auto& p : resolved.parameters) r.resolved_case.push_back(fmt::format("{} = {} ({})", p.name, p.value, p.source));
   r.sound_speed = c.sound_speed;
-  r.alpha = c.model.alpha_pi;
+  r.alpha = c.model.artificial_viscosity;
   r.alpha_viscosity = artificial_viscosity_of(c);
   r.beta_max = loop.beta_max;
   r.beta_max_connected = loop.beta_max_connected;

@@ -48,7 +48,7 @@ struct DropletImpact {
   // > 0: particle_shifting is A at R/dx = this, and A goes with R/dx from there, so that the shifting's
   // diffusivity A h |v| is the same at every resolution, as artificial_viscosity_cells holds alpha's
   int particle_shifting_cells = 0;
-  // alpha of eq. 9 (ModelOptions::alpha_pi). Its viscosity alpha h c / 8 halves with each halving of
+  // alpha of eq. 9 (ModelOptions::artificial_viscosity). Its viscosity alpha h c / 8 halves with each halving of
   // the spacing, so a resolution study at fixed alpha is one of a liquid growing less viscous (README).
   double artificial_viscosity = 0.1;
   // > 0: artificial_viscosity is alpha at R/dx = this, and alpha goes with R/dx from there, so that
@@ -79,7 +79,7 @@ constexpr double artificial_viscosity_alpha(const DropletImpact& d) {
 }
 constexpr double particle_shifting_A(const DropletImpact& d) { return held_at(d.particle_shifting, d.cells, d.particle_shifting_cells); }
 // eq. 9's term as a kinematic viscosity, alpha h c / 8 (m^2/s): what a resolution study holds or halves
-template <int D> double artificial_viscosity_of(const Case<D>& c) { return c.model.alpha_pi * c.model.h_over_dx * c.dx * c.sound_speed / 8.0; }
+template <int D> double artificial_viscosity_of(const Case<D>& c) { return c.model.artificial_viscosity * c.model.h_over_dx * c.dx * c.sound_speed / 8.0; }
 
 constexpr double default_wall_width(int D) { return D == 3 ? 9.0 : 20.0; }
 
@@ -134,7 +134,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   c.model.ice = d.ice;
   c.model.artificial_stress = d.artificial_stress;
   c.model.particle_shifting = particle_shifting_A(d);
-  c.model.alpha_pi = artificial_viscosity_alpha(d);
+  c.model.artificial_viscosity = artificial_viscosity_alpha(d);
   c.model.surface_force = d.surface_force;
   c.model.density_diffusion = d.density_diffusion;
   c.model.wall_viscosity = d.wall_viscosity;
@@ -286,7 +286,7 @@ inline Case<2> dam_break_case(const DamBreak& d) {
   if (d.peer_matched) {
     c.model.kernel = KernelType::wendland_c2;
     c.model.h_over_dx = std::sqrt(2.0);
-    c.model.alpha_pi = 0.02;
+    c.model.artificial_viscosity = 0.02;
     c.model.kernel_correction = false;
     c.model.integrator = Integrator::verlet;
     c.model.pair_cache = false;  // one sweep over the liquid a step, as DualSPHysics computes its pairs

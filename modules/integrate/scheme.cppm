@@ -97,7 +97,7 @@ namespace detail {
 template <class Rates, int D> Rates rates_sweep_of(const ModelOptions& o, const FluidConstants<D>& k, double inverse_W_dx) {
   const bool renormalised = o.density_diffusion == DensityDiffusionForm::antuono;
   return Rates{DensityDiffusion<D>{renormalised ? 0.0 : o.delta, k},
-               ArtificialViscosity<D>{o.alpha_pi, o.wall_viscosity == WallViscosity::symmetric},
+               ArtificialViscosity<D>{o.artificial_viscosity, o.wall_viscosity == WallViscosity::symmetric},
                ArtificialStress<D>{o.artificial_stress, inverse_W_dx}, ParticleShifting<D>{o.particle_shifting, inverse_W_dx},
                VelocityCorrection<D>{o.beta_xsph}, renormalised};
 }

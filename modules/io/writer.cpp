@@ -108,7 +108,7 @@ template <int D> void write_case(hid_t file, const Case<D>& c) {
   attribute(g, "sound_speed", c.sound_speed > 0.0 ? c.sound_speed : default_sound_speed(c), "m/s");
   attribute(g, "droplet_radius", c.reference.droplet_radius, "m");
   attribute(g, "impact_speed", c.reference.impact_speed, "m/s");
-  attribute(g, "alpha_pi", c.model.alpha_pi, "1");
+  attribute(g, "artificial_viscosity", c.model.artificial_viscosity, "1");
   attribute(g, "delta", c.model.delta, "1");
   attribute(g, "beta_xsph", c.model.beta_xsph, "1");
   attribute(g, "particle_shifting", c.model.particle_shifting, "1");

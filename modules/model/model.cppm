@@ -46,7 +46,7 @@ struct ModelOptions {
   KernelType kernel = KernelType::gaussian;
   double h_over_dx = 1.3;
   bool kernel_correction = true;
-  double alpha_pi = 0.1;             // artificial viscosity, eq. 9 (paper: 0 < alpha < 1)
+  double artificial_viscosity = 0.1;  // alpha of eq. 9, the artificial viscosity (paper: 0 < alpha < 1)
   WallViscosity wall_viscosity = WallViscosity::approaching_only;  // eq. 9 against fixed particles
   double delta = 0.1;                // delta-SPH, eq. 16
   DensityDiffusionForm density_diffusion = DensityDiffusionForm::molteni_colagrossi;

@@ -97,7 +97,8 @@ template <int D> void validate(const Case<D>& c) {
   require(c.gravity >= 0.0 && std::isfinite(c.gravity), "gravity", c.gravity, ">= 0 m/s^2");
   require(c.sound_speed >= 0.0 && std::isfinite(c.sound_speed), "sound_speed", c.sound_speed, ">= 0 m/s (0: default rule)");
   require(c.model.h_over_dx >= 1.0 && c.model.h_over_dx <= 2.0, "h_over_dx", c.model.h_over_dx, "[1, 2]");
-  require(c.model.alpha_pi >= 0.0 && c.model.alpha_pi <= 1.0, "alpha_pi", c.model.alpha_pi, "[0, 1]");
+  require(c.model.artificial_viscosity >= 0.0 && c.model.artificial_viscosity <= 1.0, "artificial_viscosity", c.model.artificial_viscosity,
+          "[0, 1]");
   require(c.model.delta >= 0.0 && c.model.delta <= 1.0, "delta", c.model.delta, "[0, 1]");
   require(c.model.beta_xsph >= 0.0 && c.model.beta_xsph <= 0.5, "beta_xsph", c.model.beta_xsph, "[0, 0.5]");
   require(c.model.particle_shifting >= 0.0 && c.model.particle_shifting <= 6.0, "particle_shifting", c.model.particle_shifting, "[0, 6]");

@@ -25,15 +25,15 @@ grep -q "flow-times" "$out.err"
 # the artificial viscosity held at its R/dx = 4 value: alpha = 0.1 * 8 / 4 = 0.2 at R/dx = 8, as run.h5 records
 rm -rf "$out"
 "$rime" run --case hu --resolution 8 --artificial-viscosity-resolution 4 --flow-only --flow-times 0.1 --quiet --out "$out" > "$out.log"
-h5dump -a /case/alpha_pi "$out/run.h5" | grep -q "(0): 0.2$"
+h5dump -a /case/artificial_viscosity "$out/run.h5" | grep -q "(0): 0.2$"
 grep -q "artificial viscosity alpha   0.2 " "$out.log"
 # the preset holds alpha h c / 8 at its R/dx = 20 value on finer lattices: alpha 0.15 at R/dx = 30; 0 takes it off
 rm -rf "$out"
 "$rime" run --case hu --resolution 30 --flow-only --flow-times 0.005 --quiet --out "$out" > "$out.log"
-h5dump -a /case/alpha_pi "$out/run.h5" | grep -q "(0): 0.15$"
+h5dump -a /case/artificial_viscosity "$out/run.h5" | grep -q "(0): 0.15$"
 rm -rf "$out"
 "$rime" run --case hu --resolution 30 --artificial-viscosity-resolution 0 --flow-only --flow-times 0.005 --quiet --out "$out" > "$out.log"
-h5dump -a /case/alpha_pi "$out/run.h5" | grep -q "(0): 0.1$"
+h5dump -a /case/artificial_viscosity "$out/run.h5" | grep -q "(0): 0.1$"
 # ... and refused, naming it, where alpha would pass 1
 if "$rime" run --case hu --resolution 80 --artificial-viscosity-resolution 4 --flow-only --quiet --out "$out" 2> "$out.err"; then exit 1; fi
 grep -q "alpha at this resolution" "$out.err"

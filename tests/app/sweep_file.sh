@@ -32,5 +32,5 @@ if grep -q "icing_time" "$out/heat/plot_sweep.gp"; then exit 1; fi
 if command -v gnuplot > /dev/null; then (cd "$out/heat" && gnuplot plot_sweep.gp) && (cd "$out/sweep" && gnuplot plot_sweep.gp); fi
 # the shipped resolution-study case: at R/dx = 8 its held alpha is 0.1 * 8 / 20 = 0.04 and A = 0.25 * 8 / 20 = 0.1
 "$rime" run --file "$(dirname "$0")/../../cases/hu_resolution_study.toml" --resolution 8 --flow-only --flow-times 0.1 --quiet --out "$out/held" > "$out.log"
-h5dump -a /case/alpha_pi "$out/held/run.h5" | grep -q "(0): 0.04$"
+h5dump -a /case/artificial_viscosity "$out/held/run.h5" | grep -q "(0): 0.04$"
 h5dump -a /case/particle_shifting "$out/held/run.h5" | grep -q "(0): 0.1$"

@@ -95,19 +95,19 @@ TEST_CASE("particle shifting is read from [numerics]", "[case-file]") {
 TEST_CASE("the artificial viscosity is read from [numerics] and reaches the model", "[case-file]") {
   const DropletImpact d = parse("[numerics]\nartificial_viscosity = 0.2\n");
   CHECK(d.artificial_viscosity == 0.2);
-  CHECK(droplet_on_wall<2>(d).model.alpha_pi == 0.2);
-  CHECK(droplet_on_wall<2>(parse("")).model.alpha_pi == 0.1);
+  CHECK(droplet_on_wall<2>(d).model.artificial_viscosity == 0.2);
+  CHECK(droplet_on_wall<2>(parse("")).model.artificial_viscosity == 0.1);
   CHECK_THAT(error_of("[numerics]\nartificial_viscosity = 0\n"), ContainsSubstring("numerics.artificial_viscosity = 0.000000 is out of range"));
   const DropletImpact held = parse("[numerics]\nresolution = 40\nartificial_viscosity_resolution = 20\n");
   CHECK(held.artificial_viscosity_cells == 20);
-  CHECK(droplet_on_wall<2>(held).model.alpha_pi == 0.2);
+  CHECK(droplet_on_wall<2>(held).model.artificial_viscosity == 0.2);
   // the preset holds alpha on finer lattices only; a file's artificial_viscosity_resolution holds it at every R/dx
-  CHECK(droplet_on_wall<2>(parse("[numerics]\nresolution = 40\n")).model.alpha_pi == 0.2);
-  CHECK(droplet_on_wall<2>(parse("[numerics]\nresolution = 10\n")).model.alpha_pi == 0.1);
-  CHECK(droplet_on_wall<2>(parse("[numerics]\nresolution = 40\nartificial_viscosity_resolution = 0\n")).model.alpha_pi == 0.1);
-  CHECK(droplet_on_wall<2>(parse("[numerics]\nresolution = 10\nartificial_viscosity_resolution = 20\n")).model.alpha_pi == 0.05);
+  CHECK(droplet_on_wall<2>(parse("[numerics]\nresolution = 40\n")).model.artificial_viscosity == 0.2);
+  CHECK(droplet_on_wall<2>(parse("[numerics]\nresolution = 10\n")).model.artificial_viscosity == 0.1);
+  CHECK(droplet_on_wall<2>(parse("[numerics]\nresolution = 40\nartificial_viscosity_resolution = 0\n")).model.artificial_viscosity == 0.1);
+  CHECK(droplet_on_wall<2>(parse("[numerics]\nresolution = 10\nartificial_viscosity_resolution = 20\n")).model.artificial_viscosity == 0.05);
   CHECK(droplet_on_wall<2>(parse("[numerics]\nresolution = 10\nartificial_viscosity_resolution = 20\nartificial_viscosity_held_coarser = false\n"))
-            .model.alpha_pi == 0.1);
+            .model.artificial_viscosity == 0.1);
   CHECK_THAT(error_of("[numerics]\nartificial_viscosity_held_coarser = 1\n"), ContainsSubstring("artificial_viscosity_held_coarser"));
 }
 

@@ -41,31 +41,31 @@ TEST_CASE("every run of a speed sweep has the sweep's one sound speed", "[cases]
 TEST_CASE("the artificial viscosity can be held at one resolution's value", "[cases]") {
   DropletImpact coarse = hu_case(1.0, 20), fine = hu_case(1.0, 40);
   coarse.artificial_viscosity_cells = fine.artificial_viscosity_cells = 0;  // alpha at every R/dx
-  CHECK(droplet_on_wall<2>(fine).model.alpha_pi == 0.1);
+  CHECK(droplet_on_wall<2>(fine).model.artificial_viscosity == 0.1);
   CHECK_THAT(artificial_viscosity_of(droplet_on_wall<2>(fine)), WithinRel(0.5 * artificial_viscosity_of(droplet_on_wall<2>(coarse)), 1e-12));
   coarse.artificial_viscosity_cells = fine.artificial_viscosity_cells = 20;
-  CHECK(droplet_on_wall<2>(coarse).model.alpha_pi == 0.1);
-  CHECK_THAT(droplet_on_wall<2>(fine).model.alpha_pi, WithinRel(0.2, 1e-12));
+  CHECK(droplet_on_wall<2>(coarse).model.artificial_viscosity == 0.1);
+  CHECK_THAT(droplet_on_wall<2>(fine).model.artificial_viscosity, WithinRel(0.2, 1e-12));
   CHECK_THAT(artificial_viscosity_of(droplet_on_wall<2>(fine)), WithinRel(artificial_viscosity_of(droplet_on_wall<2>(coarse)), 1e-12));
   DropletImpact too_fine = hu_case(1.0, 400);  // alpha 2: beyond eq. 9's range
   CHECK_THROWS_WITH(droplet_on_wall<2>(too_fine), Catch::Matchers::ContainsSubstring("alpha at this resolution"));
 }
 
 TEST_CASE("the paper's studies hold the paper's alpha on lattices finer than the paper's", "[cases]") {
-  CHECK(droplet_on_wall<2>(hu_case(1.0, 8)).model.alpha_pi == 0.1);
-  CHECK(droplet_on_wall<2>(hu_case(1.0, 20)).model.alpha_pi == 0.1);
-  CHECK_THAT(droplet_on_wall<2>(hu_case(1.0, 40)).model.alpha_pi, WithinRel(0.2, 1e-12));
-  CHECK_THAT(droplet_on_wall<2>(weber_case(90.0, 2.0, 30)).model.alpha_pi, WithinRel(0.15, 1e-12));
-  CHECK_THAT(droplet_on_wall<2>(copper_case(-15.0, 2.0, 80)).model.alpha_pi, WithinRel(0.4, 1e-12));
+  CHECK(droplet_on_wall<2>(hu_case(1.0, 8)).model.artificial_viscosity == 0.1);
+  CHECK(droplet_on_wall<2>(hu_case(1.0, 20)).model.artificial_viscosity == 0.1);
+  CHECK_THAT(droplet_on_wall<2>(hu_case(1.0, 40)).model.artificial_viscosity, WithinRel(0.2, 1e-12));
+  CHECK_THAT(droplet_on_wall<2>(weber_case(90.0, 2.0, 30)).model.artificial_viscosity, WithinRel(0.15, 1e-12));
+  CHECK_THAT(droplet_on_wall<2>(copper_case(-15.0, 2.0, 80)).model.artificial_viscosity, WithinRel(0.4, 1e-12));
   DropletImpact chen = chen_case();
-  CHECK(droplet_on_wall<2>(chen).model.alpha_pi == 0.1);
+  CHECK(droplet_on_wall<2>(chen).model.artificial_viscosity == 0.1);
   chen.cells = 8;
-  CHECK(droplet_on_wall<2>(chen).model.alpha_pi == 0.1);
+  CHECK(droplet_on_wall<2>(chen).model.artificial_viscosity == 0.1);
   chen.cells = 32;
-  CHECK_THAT(droplet_on_wall<2>(chen).model.alpha_pi, WithinRel(0.2, 1e-12));
+  CHECK_THAT(droplet_on_wall<2>(chen).model.artificial_viscosity, WithinRel(0.2, 1e-12));
   DropletImpact held_everywhere = hu_case(1.0, 8);
   held_everywhere.artificial_viscosity_held_coarser = true;
-  CHECK_THAT(droplet_on_wall<2>(held_everywhere).model.alpha_pi, WithinRel(0.04, 1e-12));
+  CHECK_THAT(droplet_on_wall<2>(held_everywhere).model.artificial_viscosity, WithinRel(0.04, 1e-12));
 }
 
 // The shifting's diffusivity A h |v| halves with h too; particle_shifting_cells holds it as alpha's.
