@@ -87,36 +87,6 @@ template <int D> void Solver<D>::step_verlet(double t_stop) {
   end_flow_step(t_stop);
 }
 
-// The stable time step of eq. 37 (completed as in the paper notes) from the rates just computed.
-template <int D> TimeStepBounds Solver<D>::stable_bounds(bool flow) const {
-  const auto& k = S_.constants;
-  const auto& C = S_.options.dt_coefficients;
-  const double h = k.h;
-  double vmax = 0.0, fmax = 0.0, diffusivity = 0.0;  // maxima: the same for any thread count
-#pragma omp parallel for schedule(static) reduction(max : vmax, fmax, diffusivity) if (P_.size() >= light_loop_threads_from)
-  for (std::size_t i = 0; i < P_.size(); ++i) {
-    if (flow && P_.kind[i] == Kind::fluid) {
-      vmax = std::max(vmax, P_.v[i].norm());
-      fmax = std::max(fmax, rates_.dv[i].norm());
-    }
-    if (S_.options.heat && !P_.T_held[i]) {
-      const auto& curve = S_.materials[P_.material[i]].curve;
-      const double rho_th = P_.m_th[i] / P_.V(i);
-      const double lambda = std::max(lambda_.cold[i], lambda_.warm[i]);
-      diffusivity = std::max(diffusivity, lambda / (rho_th * std::min(curve.c_s, curve.c_l)));
-    }
-  }
-  TimeStepBounds b;
-  if (flow) {
-    b.acoustic = C.cfl * h / (k.c0 + vmax);
-    if (fmax > 0.0) b.force = C.force * std::sqrt(h / fmax);
-    if (k.mu > 0.0) b.viscous = C.viscous * k.rho0 * h * h / k.mu;
-    if (k.sigma > 0.0) b.surface = C.surface * std::sqrt(k.rho0 * h * h * h / (2.0 * pi * k.sigma));
-  }
-  if (diffusivity > 0.0) b.heat = C.heat * h * h / diffusivity;
-  return b;
-}
-
 // Between steps: the rates and auxiliary fields move with their particles; the candidate lists are
 // rebuilt (their indices are stale), the pair cache is refreshed by the next evaluation.
 template <int D> void Solver<D>::reorder_by_cell() {

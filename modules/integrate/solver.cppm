@@ -17,6 +17,7 @@ module;
 export module rime.integrate:solver;
 import :options;
 import :scheme;
+import :sweeps;
 import rime.fluid;
 import rime.thermal;
 import rime.kernel;
@@ -101,15 +102,7 @@ public:
   void evaluate(bool flow);
 
 private:
-  Context<D> context() const { return {P_, aux_, S_.constants, W0_, inv_rho_}; }
-  HeatContext<D> heat_context() const { return {P_, lambda_, S_.constants, inv_rho_}; }
   template <class Pairs> void sweeps(const Pairs& pairs, bool flow);
-  template <class Pairs> void sweep(const SolidSweep<D>&, const Pairs& pairs);
-  template <class Pairs> void sweep(const ColourSweep<D>&, const Pairs& pairs);
-  template <class Pairs> void sweep(const RenormalisedDiffusionSweeps<D>&, const Pairs& pairs);
-  template <class Pairs> void sweep(const NormalSweep<D>&, const Pairs& pairs);
-  template <class Curvature, class Pairs> void sweep(const CurvatureSweep<D, Curvature>&, const Pairs& pairs);
-  template <class Rates, class Pairs> void sweep(const Rates&, const Pairs& pairs, bool flow);
   // the StepTimes entry a flow sweep's time is booked to
   double& time_of(const SolidSweep<D>&) { return times_.wall_sweep; }
   double& time_of(const ColourSweep<D>&) { return times_.colour_sweep; }
@@ -131,7 +124,6 @@ private:
   void update_thermal_fields() {
     update_thermodynamic_state(P_, S_.materials, lambda_, lambda_ice_, S_.options.mushy_conductivity);
   }
-  TimeStepBounds stable_bounds(bool flow) const;
   void reorder_by_cell();
   // Wall particles never move (ice may melt back on an undone step, so only walls count)
   void mark_walls_fixed() {
@@ -268,11 +260,13 @@ template <int D> void Solver<D>::evaluate(bool flow) {
 // The scheme's sweeps, in order, over the cached pairs or straight from the candidates; the heat stage
 // runs the rates sweep alone.
 template <int D> template <class Pairs> void Solver<D>::sweeps(const Pairs& pairs, bool flow) {
+  Evaluation<D> ev{P_, aux_, lambda_, rates_, inv_rho_, S_.constants, W0_, search_};
   if (flow)
     for (const auto& each : scheme_.flow)
-      std::visit([&](const auto& s) { const Stopwatch watch(time_of(s)); sweep(s, pairs); }, each);
+      std::visit([&](const auto& s) { const Stopwatch watch(time_of(s)); run_sweep(s, ev, pairs); }, each);
   const Stopwatch watch(times_.rates_sweep);
-  std::visit([&](const auto& rates) { sweep(rates, pairs, flow); }, scheme_.rates);
+  heat_rate_to_held_ = std::visit([&](const auto& rates) { return run_sweep(rates, ev, pairs, flow); }, scheme_.rates);
+  bounds_ = stable_bounds(P_, rates_, lambda_, S_.materials, S_.constants, S_.options, flow);
 }
 
 }  // namespace rime
