@@ -27,7 +27,11 @@ struct Verification {
   double tolerance = 0.0;
   std::string note;         // resolution, run length, anything else needed to reproduce it
   bool judged = true;       // false: a comparison that is reported, not a pass/fail criterion
-  bool passed() const { return !judged || (std::isfinite(error) && error <= tolerance); }
+  // a finite error within the tolerance, judged or not
+  bool within_tolerance() const { return std::isfinite(error) && error <= tolerance; }
+  // no judged row missed its tolerance (`rime verify`'s exit status): true for every reported row, so a
+  // test asserts within_tolerance() of the judged rows (tests/common/verification_check.hpp)
+  bool passed() const { return !judged || within_tolerance(); }
   std::string describe() const {
     return name + ": " + quantity + " measured " + std::to_string(measured) + ", expected " + std::to_string(expected) +
            ", error " + std::to_string(error) + " (tolerance " + std::to_string(tolerance) + "); " + note;

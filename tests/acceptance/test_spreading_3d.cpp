@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <initializer_list>
 #include <vector>
+#include "../common/verification_check.hpp"
 import rime;
 import rime.verify;
 
@@ -82,7 +83,5 @@ TEST_CASE("3-D Hu impact: the first spreading maximum lies within the correlatio
 // Measured (fitted over U t'/R in [0.1, 0.3]): 15.2 % ahead of Wagner's at R/dx = 8, 10.4 % at 12 (32 s),
 // 10.9 % at 16 (108 s): it does not come below 10 % with resolution, as the 2-D case does (7-8 % at 40).
 TEST_CASE("3-D Hu impact: the first instants follow Wagner's c^2 = 3 R U t", "[.][3d][acceptance][!mayfail]") {
-  const Verification v = verify_early_spreading({.cells = 12, .dimension = 3});
-  INFO(v.describe());
-  CHECK(v.passed());
+  rime_test::check_judged(verify_early_spreading({.cells = 12, .dimension = 3}));
 }

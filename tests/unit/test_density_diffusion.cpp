@@ -3,6 +3,7 @@
 // continuity term is zero, so the density rate is the diffusion alone, which for a linear field should be.
 #include <catch2/catch_test_macros.hpp>
 #include <cmath>
+#include "../common/verification_check.hpp"
 import rime;
 import rime.verify;
 
@@ -54,8 +55,5 @@ TEST_CASE("Antuono's delta-SPH leaves a linear density field alone, near the sur
 // Without Fourtakas et al.'s hydrostatic part, which the paper's form needs: the renormalised gradients
 // take the column's linear density rise out by themselves.
 TEST_CASE("with Antuono's delta-SPH a water column at rest stays hydrostatic", "[fluid][verification]") {
-  for (const auto& v : verify_hydrostatic({.density_diffusion = DensityDiffusionForm::antuono})) {
-    INFO(v.describe());
-    CHECK(v.passed());
-  }
+  rime_test::check_verification_rows(verify_hydrostatic({.density_diffusion = DensityDiffusionForm::antuono}));
 }

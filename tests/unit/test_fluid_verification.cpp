@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// The fluid verification cases at the CI resolution; each compares with theory or experiment.
+// The fluid verification cases at the CI resolution; each compares with theory or experiment. Judged rows
+// must hold their tolerance; the rows a case marks "reported, not judged" are printed, not asserted.
 #include <catch2/catch_test_macros.hpp>
 #include <cmath>
+#include "../common/verification_check.hpp"
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -15,53 +17,51 @@ std::string data_dir() {
   const char* d = std::getenv("RIME_DATA_DIR");
   return d ? d : "data";
 }
-void check(const Verification& v) {
-  INFO(v.describe());
-  CHECK(v.passed());
-}
+using rime_test::check_judged;
+using rime_test::check_verification_rows;
 }  // namespace
 
 TEST_CASE("a water column at rest stays at rest with a hydrostatic bottom pressure", "[fluid][verification]") {
-  for (const auto& v : run_verification("hydrostatic")) check(v);
+  check_verification_rows(run_verification("hydrostatic"));
 }
 
 TEST_CASE("a circular drop settles to the 2-D Laplace pressure sigma/R", "[fluid][verification]") {
-  for (const auto& v : run_verification("laplace")) check(v);
+  check_verification_rows(run_verification("laplace"));
 }
 
 // Not converged with the default closure of the surface force: +10.2 / -1.7 / -8.2 / -9.2 % at
 // R/dx = 10 / 20 / 40 / 80 (the curvature's excess and the band's missing |n| cancel at 20 only, README).
 // Hidden (4 min; not tagged [verification], whose ctest spec would select it): rime_unit "[convergence]". Fails.
 TEST_CASE("the Laplace pressure holds at R/dx = 40", "[.][fluid][convergence][!mayfail]") {
-  for (const auto& v : run_verification("laplace", 2.0)) check(v);
+  check_verification_rows(run_verification("laplace", 2.0));
 }
 
 // The consistent closure converges at first order (+13.5 / +6.0 / -1.0 %, 1.3 mm +3.5 % at R/dx = 40): passes.
 TEST_CASE("the Laplace pressure of the consistent surface force holds at R/dx = 40", "[.][fluid][convergence]") {
-  for (const auto& v : run_verification("laplace-consistent", 2.0)) check(v);
+  check_verification_rows(run_verification("laplace-consistent", 2.0));
 }
 
 // The consistent curvature and weight along the colour normal (SurfaceForce::consistent_normal, an
 // option): the 120-degree angle the consistent closure misses (134.0 deg) and the Laplace law at the CI
 // resolution. Measured: 121.2 deg; +3.5 / +3.5 % (R = 1 / 1.3 mm).
 TEST_CASE("the surface force along the colour normal holds the 120-degree angle and the Laplace law", "[fluid][verification][surface]") {
-  check(verify_contact_angle({.cells = 20, .theta_deg = 120.0, .surface_force = SurfaceForce::consistent_normal}));
-  for (const auto& v : run_verification("laplace-consistent-normal")) check(v);
+  check_judged(verify_contact_angle({.cells = 20, .theta_deg = 120.0, .surface_force = SurfaceForce::consistent_normal}));
+  check_verification_rows(run_verification("laplace-consistent-normal"));
 }
 
 // Its convergence: +12.0 / +3.5 / -2.0 / -4.4 % at R/dx = 10 / 20 / 40 / 80 (1.3 mm: +12.1 / +3.5 / -2.5 /
 // -3.4 %): passes at 40, but still falls at 80.
 TEST_CASE("the Laplace pressure of the surface force along the colour normal holds at R/dx = 40", "[.][fluid][convergence]") {
-  for (const auto& v : run_verification("laplace-consistent-normal", 2.0)) check(v);
+  check_verification_rows(run_verification("laplace-consistent-normal", 2.0));
 }
 
-// With Antuono's delta-SPH (an option) in place of eq. 17 (R = 1 mm; probe): +4.3 / -1.4 % at R/dx = 20 / 40
+// With Antuono's delta-SPH (an option) in place of eq. 17 (R = 1 mm): +4.3 / -1.4 % at R/dx = 20 / 40
 // along the colour normal; the default closure -6.1 / -13.2 % (with eq. 17 -1.7 / -8.2 %: the paper's
 // form carries the default's CI pass). Hidden, 72 s on 2 threads: -1.40 %.
 TEST_CASE("with Antuono's delta-SPH the surface force along the colour normal holds the Laplace law at R/dx = 40",
           "[.][fluid][convergence]") {
-  check(verify_laplace({.radius = 1e-3, .cells = 40, .surface_force = SurfaceForce::consistent_normal,
-                        .density_diffusion = DensityDiffusionForm::antuono}));
+  check_judged(verify_laplace({.radius = 1e-3, .cells = 40, .surface_force = SurfaceForce::consistent_normal,
+                                .density_diffusion = DensityDiffusionForm::antuono}));
 }
 
 // The diagnosis behind the default closure's drifting Laplace pressure (README): on the drop at rest the
@@ -96,7 +96,7 @@ TEST_CASE("the surface roughness is the rms scatter of a drop's outline", "[flui
 }
 
 TEST_CASE("a mode-2 drop oscillation has the period 2 pi sqrt(rho R^3 / 6 sigma)", "[fluid][verification]") {
-  for (const auto& v : run_verification("oscillation")) check(v);
+  check_verification_rows(run_verification("oscillation"));
 }
 
 // The mode-2 drop left to ring for three periods (R/dx = 30, water's viscosity). The default closure's
@@ -105,26 +105,26 @@ TEST_CASE("a mode-2 drop oscillation has the period 2 pi sqrt(rho R^3 / 6 sigma)
 // theory has it fall to a ninth). R/dx = 15 / 60: 1.27 / 1.84. Along the colour normal (weight |s_i|) 0.97.
 // Hidden: 40 s on 2 threads; the default fails.
 TEST_CASE("a free drop's mode-2 oscillation does not grow", "[.][fluid][oscillation-damping][!mayfail]") {
-  for (const auto& v : run_verification("oscillation-damping")) check(v);
+  check_verification_rows(run_verification("oscillation-damping"));
 }
 TEST_CASE("along the colour normal a free drop's mode-2 oscillation does not grow", "[fluid][verification][surface]") {
-  for (const auto& v : run_verification("oscillation-damping-consistent-normal")) check(v);
+  check_verification_rows(run_verification("oscillation-damping-consistent-normal"));
 }
 
 // The default wetting model (contact-angle normals); the paper's rule is reported alongside, not judged:
 // with it a resting drop lifts off the wall.
 TEST_CASE("a drop on the wall settles to the requested static contact angle", "[fluid][verification]") {
-  for (const auto& v : run_verification("contact-angle")) check(v);
+  check_verification_rows(run_verification("contact-angle"));
 }
 
 // The same drops run three times as long (hidden, not [verification]: ctest selects that tag, hidden or not;
-// 63 s on 2 threads). Known to fail (session 29): the
-// angles drift toward 90 deg, measured 64.6 / 88.9 / 106.7 deg over 18-36 ms for 60 / 90 / 120.
+// 63 s on 2 threads). The registry reports these rows (`rime verify` does not judge them); this study judges
+// them against the same 10 degrees. Known to fail: the angles drift toward 90 deg, measured 64.6 / 88.9 / 106.7 deg over 18-36 ms for 60 / 90 / 120.
 // With the bottom row alone turned the normals give about half of Young's force (`contact-line-force`).
 TEST_CASE("the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long][!mayfail]") {
   for (const auto& v : run_verification("contact-angle-long")) {
     INFO(v.describe());
-    CHECK(v.error <= v.tolerance);
+    CHECK(v.within_tolerance());
   }
 }
 // With the studies' symmetric wall viscosity the same drops read 65.3 / 89.0 / 111.7 deg: within 10 deg,
@@ -133,7 +133,7 @@ TEST_CASE("the static contact angle holds to 36 ms", "[.][fluid][contact-angle-l
 TEST_CASE("with the studies' wall viscosity the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long]") {
   for (const auto& v : run_verification("contact-angle-long-symmetric")) {
     INFO(v.describe());
-    CHECK(v.error <= v.tolerance);
+    CHECK(v.within_tolerance());
   }
 }
 // With the normals turned in two rows (contact_angle_rows = 2) the angles hold: measured 62.3 / 88.1 /
@@ -141,43 +141,43 @@ TEST_CASE("with the studies' wall viscosity the static contact angle holds to 36
 // particle at 22.6 ms, as it does with one row). Not the default: it lets an R/dx = 20 lamella's tip run
 // ahead (README, Limitations).
 TEST_CASE("with the normals turned in two rows the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long]") {
-  for (const auto& v : run_verification("contact-angle-long-two-rows")) check(v);
+  check_verification_rows(run_verification("contact-angle-long-two-rows"));
 }
 // With the wall's normals at the liquid's edge turned too (wall_contact_normals) the angles hold with one
 // row: measured 63.2 / 88.9 / 121.7 deg over 18-36 ms (at R/dx = 40 the 60-degree drop keeps its particles
 // to 36 ms, 62.7 deg, and the 120-degree cap reads 102.9 deg over 6-12 ms and loses a particle at 29 ms).
 // Not yet the default: the studies' figures were measured without it (README, Limitations).
 TEST_CASE("with the wall's normals turned at the liquid's edge the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long]") {
-  for (const auto& v : run_verification("contact-angle-long-wall-normals")) check(v);
+  check_verification_rows(run_verification("contact-angle-long-wall-normals"));
 }
 
 // The film's end is pulled in by sigma (1 - cos theta) at every angle. Measured (16 x 80 spacings):
 // 2.02 / 1.26 / 1.00 times that at 60 / 90 / 120 degrees; the 60 and 90 degree cases are known to fail.
 TEST_CASE("the surface force on a film's end is sigma (cos theta - 1) at 120 degrees", "[fluid][verification][wetting]") {
-  check(verify_contact_line_force({.theta_deg = 120.0}));
+  check_judged(verify_contact_line_force({.theta_deg = 120.0}));
 }
 TEST_CASE("the surface force on a film's end is sigma (cos theta - 1) at 60 and 90 degrees", "[fluid][verification][wetting][!mayfail]") {
-  check(verify_contact_line_force({.theta_deg = 60.0}));
-  check(verify_contact_line_force({.theta_deg = 90.0}));
+  check_judged(verify_contact_line_force({.theta_deg = 60.0}));
+  check_judged(verify_contact_line_force({.theta_deg = 90.0}));
 }
 
 // A film thinner than the band where normals are turned to the contact angle (about 2h): with the turn
 // everywhere its flat top's normals got the contact angle with a lateral direction set by lattice noise
 // and its kinetic energy grew (2 spacings: x93 in 5 ms); the blend of ContactAngleNormal keeps the flat
 // top unturned (measured: 1.9e-4 at 2 spacings, 1.1e-3 at 4).
-TEST_CASE("a film 4 spacings thick stays at rest", "[fluid][verification][wetting]") { check(verify_film_at_rest({.layers = 4})); }
-TEST_CASE("a film 2 spacings thick stays at rest", "[fluid][verification][wetting]") { check(verify_film_at_rest({.layers = 2})); }
+TEST_CASE("a film 4 spacings thick stays at rest", "[fluid][verification][wetting]") { check_judged(verify_film_at_rest({.layers = 4})); }
+TEST_CASE("a film 2 spacings thick stays at rest", "[fluid][verification][wetting]") { check_judged(verify_film_at_rest({.layers = 2})); }
 
 TEST_CASE("linear momentum is conserved to round-off without surface tension", "[fluid][verification]") {
-  for (const auto& v : run_verification("momentum")) check(v);
+  check_verification_rows(run_verification("momentum"));
 }
 
 TEST_CASE("the dam break follows the experiments: surge front (Martin & Moyce 1952, Koshizuka & Oka 1996) and residual column", "[fluid][verification]") {
-  for (const auto& v : run_verification("dambreak", 1.0, data_dir())) check(v);
+  check_verification_rows(run_verification("dambreak", 1.0, data_dir()));
 }
 
 TEST_CASE("no liquid particle crosses the wall in a 2 m/s impact", "[fluid][verification]") {
-  for (const auto& v : run_verification("no-penetration")) check(v);
+  check_verification_rows(run_verification("no-penetration"));
 }
 
 // R/dx = 40 (13 s a speed): 7-8 % ahead of Wagner's; at 10 / 20 / 80 13.9 / 12.8 / 17.7 % (1 m/s), not
@@ -185,12 +185,12 @@ TEST_CASE("no liquid particle crosses the wall in a 2 m/s impact", "[fluid][veri
 TEST_CASE("the first instants of an impact follow Wagner's c^2 = 4 R U t", "[fluid][verification]") {
   const auto runs = run_verification("early-spreading");
   REQUIRE(runs.size() == 2);
-  for (const auto& v : runs) check(v);
+  check_verification_rows(runs);
   // inviscid and incompressible at leading order, the wetted width depends on U t / R only
   INFO(runs[0].describe() << "\n" << runs[1].describe());
   CHECK(std::abs(runs[1].measured / runs[0].measured - 1.0) < 0.03);
 }
 
 TEST_CASE("the predictor-corrector and the Verlet leapfrog are second order in dt", "[fluid][verification]") {
-  for (const auto& v : run_verification("time-order")) check(v);
+  check_verification_rows(run_verification("time-order"));
 }

@@ -1,36 +1,32 @@
 // SPDX-License-Identifier: MIT
-// The thermal verification cases at the CI resolution.
+// The thermal verification cases at the CI resolution. Judged rows must hold their tolerance; the rows a
+// case marks "reported, not judged" are printed, not asserted.
 #include <catch2/catch_test_macros.hpp>
 #include <string>
+#include "../common/verification_check.hpp"
 import rime;
 import rime.verify;
 
 using namespace rime;
-
-namespace {
-void check(const Verification& v) {
-  INFO(v.describe());
-  CHECK(v.passed());
-}
-}  // namespace
+using rime_test::check_verification_rows;
 
 TEST_CASE("water against aluminium and copper takes the effusivity-weighted contact temperature", "[thermal][verification]") {
   const auto results = run_verification("contact-temperature");
-  for (const auto& v : results) check(v);
+  check_verification_rows(results);
   // the paper's arithmetic interface conductance over-states the contact conductance
   CHECK(results.back().error > results.front().error);
 }
 
 TEST_CASE("transient conduction in a slab follows the erf solution", "[thermal][verification]") {
-  for (const auto& v : run_verification("slab")) check(v);
+  check_verification_rows(run_verification("slab"));
 }
 
 TEST_CASE("the one-phase Stefan front follows 2 lambda sqrt(alpha t)", "[thermal][verification]") {
-  for (const auto& v : run_verification("stefan1")) check(v);
+  check_verification_rows(run_verification("stefan1"));
 }
 
 TEST_CASE("the two-phase Stefan front follows the Neumann solution", "[thermal][verification]") {
-  for (const auto& v : run_verification("stefan2")) check(v);
+  check_verification_rows(run_verification("stefan2"));
 }
 
 TEST_CASE("the Stefan front of the paper's ice converges at first order in the spacing", "[thermal][verification]") {
@@ -39,7 +35,7 @@ TEST_CASE("the Stefan front of the paper's ice converges at first order in the s
   // liquid just ahead of it cools too slowly and it lags by most of one (README, Limitations).
   const auto v = run_verification("stefan-front");  // Kirchhoff at 7, 14, 28 layers; front_side; ice of its own conductivity
   REQUIRE(v.size() == 7);
-  for (const auto& r : v) check(r);  // judged: Kirchhoff at 28 layers
+  check_verification_rows(v);  // judged: Kirchhoff at 28 layers
   for (const auto& r : v) CHECK(r.measured < r.expected);
   CHECK(v[1].error < 0.6 * v[0].error);
   CHECK(v[2].error < 0.7 * v[1].error);
@@ -47,13 +43,13 @@ TEST_CASE("the Stefan front of the paper's ice converges at first order in the s
 }
 
 TEST_CASE("energy is conserved to round-off and the wall's heat closes the budget", "[thermal][verification]") {
-  for (const auto& v : run_verification("energy")) check(v);
+  check_verification_rows(run_verification("energy"));
 }
 
 TEST_CASE("a freezing particle stays in the mushy range while its liquid fraction goes from 1 to 0", "[thermal][verification]") {
-  for (const auto& v : run_verification("latent-plateau")) check(v);
+  check_verification_rows(run_verification("latent-plateau"));
 }
 
 TEST_CASE("the implicit heat stage gives the explicit stage's icing time within 2 %", "[thermal][verification][heat-stage]") {
-  for (const auto& v : run_verification("heat-schemes")) check(v);
+  check_verification_rows(run_verification("heat-schemes"));
 }
