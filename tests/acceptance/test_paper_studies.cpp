@@ -15,7 +15,10 @@ namespace {
 struct Outcome {
   double beta_max = 0.0, icing_time = std::numeric_limits<double>::quiet_NaN();
   double first_frozen_height = -1.0;
-  bool frozen_fraction_monotone = true, wall_crossed = false, mass_conserved = true;
+  bool frozen_fraction_monotone = true, wall_crossed = false;
+  // every snapshot holds each of the set-up's particles once (the cell reordering permutes them), and the
+  // droplet's particles are the set-up's droplet particles (none turned into wall, no wall into liquid)
+  bool particles_kept = true;
   long liquid_at_heat_start = -1, close_pairs_at_heat_start = 0;  // liquid pairs closer than dx/2
   // median time, s, at which the bottom band's particles (centres within R_d / 8 of the wall at the heat-stage
   // start) freeze, in its inner and outer half (lateral position below / above half the wetted half-width)
@@ -64,14 +67,21 @@ Outcome run(const DropletImpact& d) {
   const Case<2> c = droplet_on_wall<2>(d);
   const RunOptions o = impact_run(d);  // the heat stage starts at maximum spreading
   Outcome r;
-  double last_frozen = 0.0, droplet_mass = -1.0;
+  double last_frozen = 0.0;
+  std::vector<std::uint8_t> droplet_id;  // by id: 1 for the set-up's liquid
   BottomBand bottom;
   for (const auto& s : simulate(c, o)) {
-    double mass = 0.0;  // liquid and ice: particles never change their mass, so this is exact
-    for (std::size_t i = 0; i < s.x.size(); ++i)
-      if (s.kind[i] != Kind::wall) mass += s.solver->particles().m[i];
-    if (droplet_mass < 0.0) droplet_mass = mass;
-    r.mass_conserved = r.mass_conserved && mass == droplet_mass;
+    if (droplet_id.empty()) {
+      droplet_id.assign(s.x.size(), 0);
+      for (std::size_t i = 0; i < s.x.size(); ++i)
+        if (s.id[i] < s.x.size()) droplet_id[s.id[i]] = s.kind[i] != Kind::wall;
+    }
+    std::vector<std::uint8_t> seen(s.x.size(), 0);
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      const bool known = s.id[i] < s.x.size() && !seen[s.id[i]];
+      r.particles_kept = r.particles_kept && known && droplet_id[s.id[i]] == (s.kind[i] != Kind::wall);
+      if (known) seen[s.id[i]] = 1;
+    }
     r.beta_max = std::max(r.beta_max, s.obs.spreading);
     r.frozen_fraction_monotone = r.frozen_fraction_monotone && s.obs.frozen_fraction >= last_frozen - 1e-12;
     last_frozen = s.obs.frozen_fraction;
@@ -103,11 +113,11 @@ TEST_CASE("Hu et al.: no step breaks the invariants", "[acceptance][paper]") {
   CHECK(fast.frozen_fraction_monotone);
   CHECK_FALSE(slow.wall_crossed);
   CHECK_FALSE(fast.wall_crossed);
-  CHECK(slow.mass_conserved);
-  CHECK(fast.mass_conserved);
+  CHECK(slow.particles_kept);
+  CHECK(fast.particles_kept);
 }
 
-// Known to fail (found in session 6): the impact packs liquid particles into clusters, many at the
+// Known to fail: the impact packs liquid particles into clusters, many at the
 // midpoints between wall particles, some onto one point (the Chen run, flowed past 4 R/U, put six on
 // one point by 8.2 ms). At the heat-stage start, R/dx = 8: 84 pairs closer than dx/2 among 208 liquid
 // particles at 2 m/s, 53 at 1 m/s; R/dx = 20: 302 among 1264 (the paper's wall switch; with the studies'
@@ -136,10 +146,10 @@ long close_pairs_with(double epsilon, double A = 0.0) {
 }
 long close_pairs_plain() { static const long n = close_pairs_with(0.0); return n; }
 
-// Measured (session 7): a short-range repulsion where the pressure is negative prevents the clusters,
+// Measured: a short-range repulsion where the pressure is negative prevents the clusters,
 // R/dx = 8 at 2 m/s: 84 / 50 / 28 / 6 pairs at epsilon = 0 / 0.2 / 0.3 / 0.5; R/dx = 20: 302 / 78 / 24 / 4
 // (0.2 / 0.3 / 0.5). It is not the default: it changes the spreading (R/dx = 20, epsilon = 0.5:
-// beta_max 4.13 / 3.75 / 4.31 / 4.05 at 1 / 1.4 / 1.7 / 2 m/s, no longer rising with speed).
+// beta_max 4.13 / 3.75 / 4.31 / 4.05 at 1 / 1.4 / 1.7 / 2 m/s, not rising with speed).
 TEST_CASE("Hu et al.: artificial stress keeps the impact's liquid particles apart", "[acceptance][paper]") {
   const long plain = close_pairs_plain(), stressed = close_pairs_with(0.5);
   INFO(plain << " close pairs without a remedy, " << stressed << " with artificial stress 0.5");
@@ -156,11 +166,10 @@ TEST_CASE("Hu et al.: particle shifting keeps the impact's liquid particles apar
   CHECK(shifted * 5 <= plain);
 }
 
-// With a sound speed of 20 U for each run the artificial viscosity alpha h c / 8 grew with U, the
-// impact's Reynolds number U R / (alpha h c / 8) was the same at every speed, and up to 4 R/U the
-// spreading was self-similar, R(t)/R_d = f(t U / R_d): 4.50 at 1 m/s against 4.58 at 2 m/s, less than the
-// measure's noise. With the study's one sound speed (40 m/s, hu_case) that Reynolds number rises with
-// U as the real one does. With the studies' symmetric wall form (hu_case) measured 3.640 against 4.136
+// With the study's one sound speed (40 m/s, hu_case) the impact's Reynolds number U R / (alpha h c / 8)
+// rises with U as the real one does (a sound speed of 20 U for each run would hold it fixed and make the
+// spreading self-similar, R(t)/R_d = f(t U / R_d), the same at every speed). With the studies' symmetric
+// wall form (hu_case) measured 3.640 against 4.136
 // (R/dx = 20: 3.693 / 3.966 / 4.078 / 4.407 at 1 / 1.4 / 1.7 / 2 m/s; with the paper's switch 4.043 / 4.527 /
 // 4.962 / 4.891, not rising from 1.7 to 2 m/s).
 TEST_CASE("Hu et al.: spreading rises with impact speed", "[acceptance][paper]") {
@@ -203,9 +212,7 @@ TEST_CASE("Hu et al.: icing time falls with impact speed", "[acceptance][paper]"
 }
 
 // With ice of its own conductivity (eq. 31-33 off) the trend is the spreading's: the faster drop spreads
-// thinner. It failed while each run had its own sound speed (20 U), whose self-similar spreading left the
-// centre column a little thicker at 2 m/s (R/dx = 8: 2.20 s at 1 m/s against 2.73 s). With the study's
-// one sound speed and the symmetric wall form, measured 1.862 against 1.678 s at R/dx = 12 (10: 1.900 /
+// thinner. With the study's one sound speed and the symmetric wall form, measured 1.862 against 1.678 s at R/dx = 12 (10: 1.900 /
 // 1.863; 20: 1.735 / 1.571). Not at R/dx = 8, where the lamella is two or three particles thick: 2.205
 // against 2.261 s (the paper's switch there: 2.396 against 2.289), so this test runs at 12 (25 s).
 TEST_CASE("Hu et al. with physical ice: icing time falls with impact speed", "[acceptance][paper]") {
@@ -223,7 +230,8 @@ TEST_CASE("copper wall: icing time falls as the wall gets colder", "[acceptance]
   INFO("icing time at -15 C " << warm.icing_time << " s, at -35 C " << cold.icing_time << " s");
   CHECK_FALSE(warm.wall_crossed);
   CHECK_FALSE(cold.wall_crossed);
-  CHECK(warm.mass_conserved);
+  CHECK(warm.particles_kept);
+  CHECK(cold.particles_kept);
   REQUIRE(std::isfinite(warm.icing_time));
   REQUIRE(std::isfinite(cold.icing_time));
   CHECK(cold.icing_time < warm.icing_time);
@@ -243,7 +251,7 @@ TEST_CASE("Chen et al.: freezing starts in the bottom layer", "[acceptance][pape
   const Outcome& r = chen();
   INFO("first ice at height " << r.first_frozen_height << " m");
   CHECK_FALSE(r.wall_crossed);
-  CHECK(r.mass_conserved);
+  CHECK(r.particles_kept);
   REQUIRE(r.first_frozen_height >= 0.0);
   CHECK(r.first_frozen_height < 1e-3 / 16);  // in the contact layer (its centre sits at dx/2)
 }

@@ -5,6 +5,7 @@
 #include <catch2/catch_test_macros.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <omp.h>
 #include <utility>
 #include <vector>
@@ -110,8 +111,8 @@ TEST_CASE("with beta = 0 the particles move with their own velocity", "[unit][in
 }
 
 // 3-D: the same solver, templated on the dimension, steps a droplet impact at R/dx = 4 to t = R/U: the liquid keeps
-// its mass, stays finite and above the wall's top layer, and spreads.
-TEST_CASE("a 3-D droplet impact runs: mass kept, finite, spreading", "[unit][integrate]") {
+// its particles through the cell reordering, stays finite and above the wall's top layer, and spreads.
+TEST_CASE("a 3-D droplet impact runs: particles kept, finite, spreading", "[unit][integrate]") {
   DropletImpact d = hu_case(2.0, 4);
   d.heat = false;
   d.wall_width = 2.5;
@@ -124,13 +125,18 @@ TEST_CASE("a 3-D droplet impact runs: mass kept, finite, spreading", "[unit][int
       if (P.kind[i] == Kind::fluid) r = std::max(r, std::hypot(P.x[i][0], P.x[i][1]));
     return r;
   };
-  const auto mass = [&] {
-    double m = 0.0;
-    for (std::size_t i = 0; i < P.size(); ++i) m += P.kind[i] == Kind::fluid ? P.m[i] : 0.0;
-    return m;
-  };
-  const double m0 = mass(), r0 = extent();
+  std::vector<std::uint8_t> liquid_at_setup(P.size(), 0);  // by id
+  for (std::size_t i = 0; i < P.size(); ++i) liquid_at_setup[P.id[i]] = P.kind[i] == Kind::fluid;
+  const double r0 = extent();
   while (s.time() < d.radius / d.speed) s.step();
+  // each set-up id once, and the liquid's ids still liquid (heat is off: nothing freezes)
+  std::vector<std::uint8_t> seen(P.size(), 0);
+  std::size_t misplaced = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const bool known = P.id[i] < P.size() && !seen[P.id[i]];
+    misplaced += !known || liquid_at_setup[P.id[i]] != (P.kind[i] == Kind::fluid);
+    if (known) seen[P.id[i]] = 1;
+  }
   std::size_t bad = 0;
   double lowest = 1.0;
   for (std::size_t i = 0; i < P.size(); ++i) {
@@ -141,6 +147,7 @@ TEST_CASE("a 3-D droplet impact runs: mass kept, finite, spreading", "[unit][int
   INFO("steps " << s.steps() << ", extent " << r0 << " -> " << extent() << " m, lowest liquid " << lowest / c.dx << " dx");
   CHECK(bad == 0);
   CHECK(lowest > -0.5 * c.dx);  // above the wall's top layer, as the 2-D no-penetration case
-  CHECK(mass() == m0);
+  CHECK(misplaced == 0);
+  CHECK(s.steps() > 200);  // past the first reordering (every 200 flow steps), which the id check is about
   CHECK(extent() > 1.3 * r0);
 }
