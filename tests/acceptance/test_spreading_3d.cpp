@@ -5,7 +5,10 @@
 // ./build/default/tests/rime_acceptance "[3d]".
 #include <catch2/catch_test_macros.hpp>
 #include <algorithm>
-#include <initializer_list>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <vector>
 #include "../common/verification_check.hpp"
 import rime;
@@ -45,17 +48,37 @@ const std::vector<double>& maxima() {
   return b;
 }
 
-SpreadingCorrelations correlations(double speed) {
-  const DropletImpact d = hu_case(speed);
-  const double D = 2.0 * d.radius, rho = water().rho;
-  return {rho * speed * speed * D / d.sigma, rho * speed * D / d.viscosity};
+// The lowest and highest of data/beta_max_correlations_3d.csv's six correlations for the Hu case at `speed`.
+struct Spread { double low = 0.0, high = 0.0; };
+Spread correlations(double speed) {
+  std::ifstream in(std::string(RIME_DATA_DIR) + "/beta_max_correlations_3d.csv");
+  REQUIRE(in.good());
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) { header = false; continue; }
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(c);
+    REQUIRE(cells.size() == 11);  // case, D0, U, We, Re, then the six correlations
+    if (cells[0] != "hu" || std::abs(std::stod(cells[2]) - speed) > 1e-9) continue;
+    Spread r{INFINITY, -INFINITY};
+    for (std::size_t k = 5; k < 11; ++k) {
+      r.low = std::min(r.low, std::stod(cells[k]));
+      r.high = std::max(r.high, std::stod(cells[k]));
+    }
+    return r;
+  }
+  FAIL("no Hu row at " << speed << " m/s in beta_max_correlations_3d.csv");
+  return {};
 }
 }  // namespace
 
 // Measured at R/dx = 8 with the study's one sound speed and symmetric wall viscosity (14.5 min for the
 // three tests on 2 threads): 2.294 / 2.909 / 3.200 / 3.505 at 1 / 1.4 / 1.7 / 2 m/s (the paper's switch:
-// 2.151 / 2.520 / 2.586 / 2.954). With each run at 20 U it fell from 1.7 to 2 m/s (2.678 / 3.115 / 3.176 /
-// 2.954). At 2 m/s the lamella is about 1.2 spacings thick at its maximum.
+// 2.151 / 2.520 / 2.586 / 2.954). At 2 m/s the lamella is about 1.2 spacings thick at its maximum.
 TEST_CASE("3-D Hu impact: the first spreading maximum rises with impact speed", "[.][3d][acceptance]") {
   const auto& b = maxima();
   for (std::size_t k = 1; k < b.size(); ++k) {
@@ -64,16 +87,15 @@ TEST_CASE("3-D Hu impact: the first spreading maximum rises with impact speed", 
   }
 }
 
-// Between the lowest and the highest of the correlations (their spread is the uncertainty of the
-// reference: 2.21-3.33 at 1 m/s, 3.12-4.06 at 2 m/s). Measured: inside at every speed, 4.0 / 11.4 / 11.2 /
-// 12.3 % above the lowest of them; with the paper's switch 2.5 / 3.4 / 10.1 / 5.3 % below it. R/dx = 8 does
+// Between the lowest and the highest of the correlations tabulated in data/ (their spread is the
+// uncertainty of the reference: 2.199-3.328 at 1 m/s, 2.602-3.651 at 1.4, 2.867-3.862 at 1.7, 3.110-4.050
+// at 2). Measured 2.294 / 2.909 / 3.200 / 3.505: inside at every speed, 4.3 / 11.8 / 11.6 / 12.7 % above
+// the lowest; with the paper's switch 2.151 / 2.520 / 2.586 / 2.954, 2.2 / 3.2 / 9.8 / 5.0 % below it. R/dx = 8 does
 // not resolve the lamella (README), so this is a check of the trend's size, not a converged figure.
 TEST_CASE("3-D Hu impact: the first spreading maximum lies within the correlations' spread", "[.][3d][acceptance]") {
   const auto& b = maxima();
   for (std::size_t k = 0; k < b.size(); ++k) {
-    const SpreadingCorrelations r = correlations(speeds()[k]);
-    const auto values = {r.pasandideh_fard(60.0), r.pasandideh_fard(90.0), r.clanet(), r.roisman(), r.laan(), r.scheller_bousfield()};
-    const double low = std::min(values), high = std::max(values);
+    const auto [low, high] = correlations(speeds()[k]);
     INFO(speeds()[k] << " m/s: D_max/D_0 " << b[k] << ", correlations " << low << " .. " << high);
     CHECK(b[k] >= low);
     CHECK(b[k] <= high);
