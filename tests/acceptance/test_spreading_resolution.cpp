@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The Hu impact's spreading from R/dx = 20 to 40 (issue 3's goal: below 5 %), with the artificial
-// viscosity held at its R/dx = 20 value (the studies' default since session 37), without and with
+// viscosity held at its R/dx = 20 value (the studies' default), without and with
 // particle shifting held there too. Hidden:
 // 6.2 + 6 min on 2 cores (./build/default/tests/rime_acceptance "[spreading-resolution]").
 #include <catch2/catch_test_macros.hpp>

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# `rime sweep --file`: the swept variable wins over the file's value (it used to run every row at the
-# file's speed), the table's header gives the resolution the file set, and every run's curves are plotted,
+# `rime sweep --file`: the swept variable wins over the file's value (each row runs at its own speed, not
+# the file's), the table's header gives the resolution the file set, and every run's curves are plotted,
 # also by the gnuplot script (checked as text: gnuplot is not a dependency).
 set -euo pipefail
 rime=$1 out=$2

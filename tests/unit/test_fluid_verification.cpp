@@ -146,7 +146,7 @@ TEST_CASE("with the normals turned in two rows the static contact angle holds to
 // With the wall's normals at the liquid's edge turned too (wall_contact_normals) the angles hold with one
 // row: measured 63.2 / 88.9 / 121.7 deg over 18-36 ms (at R/dx = 40 the 60-degree drop keeps its particles
 // to 36 ms, 62.7 deg, and the 120-degree cap reads 102.9 deg over 6-12 ms and loses a particle at 29 ms).
-// Not yet the default: the studies' figures were measured without it (README, Limitations).
+// Not the default: the studies' figures are measured without it (README, Limitations).
 TEST_CASE("with the wall's normals turned at the liquid's edge the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long]") {
   check_verification_rows(run_verification("contact-angle-long-wall-normals"));
 }

@@ -9,10 +9,10 @@ import rime;
 using namespace rime;
 
 namespace {
-struct Probe { int started = 0, destroyed = 0; };
-struct Guard { Probe* p; ~Guard() { ++p->destroyed; } };
+struct Lifetime { int started = 0, destroyed = 0; };
+struct Guard { Lifetime* p; ~Guard() { ++p->destroyed; } };
 
-Generator<int> counter(Probe& p, int n, bool fail_at_end = false) {
+Generator<int> counter(Lifetime& p, int n, bool fail_at_end = false) {
   Guard g{&p};
   ++p.started;
   for (int i = 0; i < n; ++i) co_yield i;
@@ -23,7 +23,7 @@ Generator<int> counter(Probe& p, int n, bool fail_at_end = false) {
 static_assert(std::ranges::input_range<Generator<int>>);
 
 TEST_CASE("the generator starts lazily and yields in order", "[generator]") {
-  Probe p;
+  Lifetime p;
   auto g = counter(p, 4);
   CHECK(p.started == 0);
   std::vector<int> seen;
@@ -33,7 +33,7 @@ TEST_CASE("the generator starts lazily and yields in order", "[generator]") {
 }
 
 TEST_CASE("breaking out of the loop destroys the coroutine", "[generator]") {
-  Probe p;
+  Lifetime p;
   {
     auto g = counter(p, 100);
     for (int& i : g) if (i == 2) break;
@@ -43,14 +43,14 @@ TEST_CASE("breaking out of the loop destroys the coroutine", "[generator]") {
 }
 
 TEST_CASE("an exception in the coroutine reaches the caller", "[generator]") {
-  Probe p;
+  Lifetime p;
   auto g = counter(p, 2, true);
   auto run = [&] { for (int& i : g) (void)i; };
   CHECK_THROWS_AS(run(), std::runtime_error);
 }
 
 TEST_CASE("the generator works with take_while", "[generator]") {
-  Probe p;
+  Lifetime p;
   auto g = counter(p, 100);
   std::vector<int> seen;
   for (int i : g | std::views::take_while([](int i) { return i < 5; })) seen.push_back(i);

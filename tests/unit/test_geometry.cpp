@@ -21,7 +21,7 @@ TEST_CASE("a disc is sampled symmetrically on the lattice", "[geometry]") {
   CHECK_THAT(nearest, WithinRel(dx, 1e-9));
 }
 
-// Caught in a -march=x86-64-v3 build: with FMA, R^2 - d^2 at d = R came out negative and the mass NaN.
+// With FMA (-march=x86-64-v3) R^2 - d^2 at d = R can round below zero: the area must stay finite and exact.
 TEST_CASE("a disc's area is finite and exact when the floor is at or below its bottom", "[geometry]") {
   for (const double R : {1e-3, 1.3e-3, 0.7, 3.0}) {
     CHECK_THAT(measure(Ball<2>{Vec<2>(0.1, 0.3), R}), WithinRel(pi * R * R, 1e-15));
