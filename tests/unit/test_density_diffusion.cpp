@@ -34,18 +34,23 @@ DiffusionAt linear_field_rates(DensityDiffusionForm form) {
   };
   return {at(Vec<2>(0.015, 0.010)), at(Vec<2>(0.015, 0.02 - 1.5e-3))};
 }
+// The paper's form's rates, which both tests below read: computed once per test process.
+const DiffusionAt& paper_rates() {
+  static const DiffusionAt r = linear_field_rates(DensityDiffusionForm::molteni_colagrossi);
+  return r;
+}
 }  // namespace
 
 TEST_CASE("the paper's delta-SPH diffuses a linear density field where the support is cut by the surface",
           "[unit][fluid]") {
-  const DiffusionAt r = linear_field_rates(DensityDiffusionForm::molteni_colagrossi);
+  const DiffusionAt& r = paper_rates();
   INFO("interior " << r.interior << ", near the surface " << r.surface << " (units of rho_0 c / h)");
   CHECK(std::abs(r.interior) < 1e-3 * std::abs(r.surface));  // V_j = m / rho_j leaves O(drho^2) in the interior
   CHECK(std::abs(r.surface) > 1e-6);
 }
 
 TEST_CASE("Antuono's delta-SPH leaves a linear density field alone, near the surface too", "[unit][fluid]") {
-  const DiffusionAt paper = linear_field_rates(DensityDiffusionForm::molteni_colagrossi);
+  const DiffusionAt& paper = paper_rates();
   const DiffusionAt r = linear_field_rates(DensityDiffusionForm::antuono);
   INFO("interior " << r.interior << ", near the surface " << r.surface << " (paper's form there: " << paper.surface << ")");
   CHECK(std::abs(r.interior) < 1e-3 * std::abs(paper.surface));
