@@ -57,7 +57,8 @@ public:
   // Continues from a saved state; setup.particles must be the particles saved with it.
   Solver(SolverSetup<D> setup, const SolverState<D>& state);
   SolverState<D> state() const {
-    return {t_, dt_, dt_heat_, heat_to_held_, heat_rate_to_held_, n_, next_reorder_, pairs_fresh_, search_.reference(), aux_, lambda_, rates_,
+    return {t_, dt_, dt_heat_, heat_to_held_, heat_rate_to_held_, n_, next_reorder_, pairs_fresh_, search_.reference(), aux_, lambda_,
+            rates_,
             bounds_, v_previous_, rho_previous_};
   }
   Solver(const Solver&) = delete;             // holds a reference into its own setup
@@ -115,7 +116,8 @@ private:
   }
   void require_materials() const {
     for (auto m : P_.material) require(m < S_.materials.size(), "particle material index", m, "< number of materials");
-    require(S_.materials.size() <= 32, "number of materials", S_.materials.size(), "<= 32 (a conductivity state packs the index in 5 bits)");
+    require(S_.materials.size() <= 32, "number of materials", S_.materials.size(),
+            "<= 32 (a conductivity state packs the index in 5 bits)");
   }
   void thermo_update() {
     const Stopwatch watch(times_.update);

@@ -82,7 +82,8 @@ template <int D, class Pairs> void run_sweep(const ColourSweep<D>& sweep, Evalua
     // next to a wall, its outward normal from the gradient of the wall's Shepard sum, where that sum passes
     // near_wall_cover (on a flat lattice 0.28, 0.043, 0.002 at 0.5, 1.5, 2.5 spacings up: 0.05 takes the
     // bottom row, 0.02 two rows; ModelOptions)
-    ev.aux.wall_normal[i] = wall_cover > sweep.near_wall_cover && wall_grad.norm() > 0.0 ? Vec<D>(wall_grad / wall_grad.norm()) : Vec<D>::Zero();
+    const bool near_wall = wall_cover > sweep.near_wall_cover && wall_grad.norm() > 0.0;
+    ev.aux.wall_normal[i] = near_wall ? Vec<D>(wall_grad / wall_grad.norm()) : Vec<D>::Zero();
     bool fell_back = true;
     ev.aux.L[i] = correct && ev.P.kind[i] == Kind::fluid ? sweep.correction.inverse(B, fell_back) : Mat<D>::Identity();
     ev.aux.cbar[i] = cbar;
@@ -212,7 +213,8 @@ template <int D, class Rates, class Pairs> double run_sweep(const Rates& r, Eval
 
 // The stable time step of eq. 37 (completed as in the paper notes) from the rates just computed.
 template <int D>
-TimeStepBounds stable_bounds(const Particles<D>& P, const Rates<D>& rates, const Conductivity& lambda, const std::vector<Material>& materials,
+TimeStepBounds stable_bounds(const Particles<D>& P, const Rates<D>& rates, const Conductivity& lambda,
+                             const std::vector<Material>& materials,
                              const FluidConstants<D>& k, const ModelOptions& options, bool flow) {
   const auto& C = options.dt_coefficients;
   const double h = k.h;

@@ -107,8 +107,8 @@ public:
     const double support2 = kernel.support() * kernel.support();
     const K kern = kernel;  // a local copy: its constants stay in registers
     // lists among fixed particles only are the same as at the last refresh of this build with this kernel
-    const bool keep_still = out.filled_at_build == builds_ && out.candidates.data() == cand_.data() && out.slot.size() == cand_.size() && still_.size() == n &&
-                            out.support == kernel.support() && out.W_per_dW == kern.W_per_dW();
+    const bool keep_still = out.filled_at_build == builds_ && out.candidates.data() == cand_.data() && out.slot.size() == cand_.size() &&
+                            still_.size() == n && out.support == kernel.support() && out.W_per_dW == kern.W_per_dW();
     out.support = kernel.support();
     out.period = period_;
     out.start = start_;
@@ -306,7 +306,8 @@ void NeighbourSearch<D>::count_candidates(const Grid& grid, const std::vector<Ve
   for (std::size_t i = 0; i < n; ++i) {
     if (start_[i + 1] > most_candidates)
       throw InstabilityError("neighbour search: particle " + std::to_string(i) + " has " + std::to_string(start_[i + 1]) +
-                             " candidate neighbours, more than " + std::to_string(most_candidates) + " (h/dx too large, or particles piled up)");
+                             " candidate neighbours, more than " + std::to_string(most_candidates) +
+                             " (h/dx too large, or particles piled up)");
     start_[i + 1] += start_[i];
   }
 }
@@ -316,7 +317,8 @@ template <int D> void NeighbourSearch<D>::mark_still() {
   still_.assign(fixed_.size() == n ? n : 0, 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < still_.size(); ++i)
-    still_[i] = fixed_[i] && std::all_of(cand_.begin() + start_[i], cand_.begin() + start_[i + 1], [&](std::uint32_t jj) { return fixed_[jj] != 0; });
+    still_[i] = fixed_[i] && std::all_of(cand_.begin() + start_[i], cand_.begin() + start_[i + 1],
+                                         [&](std::uint32_t jj) { return fixed_[jj] != 0; });
 }
 
 template <int D> void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x) {

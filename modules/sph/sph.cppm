@@ -64,8 +64,8 @@ template <class F> void for_each_particle_light(std::size_t n, F&& f) {
 // x: the positions the pair list was refreshed with; pairs with skip(j) true are passed over.
 // Inlined so that the pair terms keep their sums in registers instead of memory.
 template <int D, class F, class Skip>
-[[gnu::always_inline]] inline void for_each_pair(const PairList<D>& pl, const std::vector<Vec<D>>& x, const std::vector<Mat<D>>& L, std::size_t i,
-                                                 F&& f, Skip&& skip) {
+[[gnu::always_inline]] inline void for_each_pair(const PairList<D>& pl, const std::vector<Vec<D>>& x, const std::vector<Mat<D>>& L,
+                                                 std::size_t i, F&& f, Skip&& skip) {
   const std::uint32_t b = pl.start[i], e = b + pl.count[i];
   const std::uint32_t* candidates = pl.candidates.data() + b;
   const std::uint16_t* slot = pl.slot.data();

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "../common/csv_rows.hpp"
 #include "../common/verification_check.hpp"
 import rime;
 import rime.verify;
@@ -53,15 +54,7 @@ struct Spread { double low = 0.0, high = 0.0; };
 Spread correlations(double speed) {
   std::ifstream in(std::string(RIME_DATA_DIR) + "/beta_max_correlations_3d.csv");
   REQUIRE(in.good());
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) { header = false; continue; }
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) cells.push_back(c);
+  for (const auto& cells : csv_rows(in)) {
     REQUIRE(cells.size() == 11);  // case, D0, U, We, Re, then the six correlations
     if (cells[0] != "hu" || std::abs(std::stod(cells[2]) - speed) > 1e-9) continue;
     Spread r{INFINITY, -INFINITY};

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "../common/csv_rows.hpp"
 import rime;
 import rime.verify;
 
@@ -19,22 +20,6 @@ using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
-// The rows after the header of a CSV text whose comment lines start with '#'.
-std::vector<std::vector<std::string>> csv_rows(std::istream& in) {
-  std::vector<std::vector<std::string>> out;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) { header = false; continue; }
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) cells.push_back(c);
-    out.push_back(cells);
-  }
-  return out;
-}
 std::vector<std::vector<std::string>> rows(const std::string& file) {
   const char* dir = std::getenv("RIME_DATA_DIR");
   std::ifstream in(std::string(dir ? dir : "data") + "/" + file);
