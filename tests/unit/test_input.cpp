@@ -12,7 +12,7 @@ using Catch::Matchers::ContainsSubstring;
 TEST_CASE("bad droplet parameters name the key, value and range", "[input]") {
   DropletImpact d;
   d.radius = -1e-3;
-  CHECK_THROWS_WITH(droplet_on_wall<2>(d), ContainsSubstring("droplet radius") && ContainsSubstring("> 0 m"));
+  CHECK_THROWS_WITH(droplet_on_wall<2>(d), ContainsSubstring("droplet radius") && ContainsSubstring("(0, 0.01] m"));
   d = DropletImpact{};
   d.cells = 2;
   CHECK_THROWS_WITH(droplet_on_wall<2>(d), ContainsSubstring("R/dx") && ContainsSubstring("[4, 400]"));
@@ -28,10 +28,10 @@ TEST_CASE("bad droplet parameters name the key, value and range", "[input]") {
   CHECK_THROWS_WITH(droplet_on_wall<2>(d), ContainsSubstring("artificial viscosity alpha") && ContainsSubstring("(0, 1]"));
   d = DropletImpact{};
   d.particle_shifting_cells = -20;
-  CHECK_THROWS_WITH(droplet_on_wall<2>(d), ContainsSubstring("R/dx of the particle shifting") && ContainsSubstring("[0, 400]"));
+  CHECK_THROWS_WITH(droplet_on_wall<2>(d), ContainsSubstring("R/dx of the particle shifting") && ContainsSubstring("[4, 400] or 0"));
   d = DropletImpact{};
   d.contact_angle_rows = 0;
-  CHECK_THROWS_WITH(droplet_on_wall<2>(d), ContainsSubstring("contact-angle rows") && ContainsSubstring("1 or 2"));
+  CHECK_THROWS_WITH(droplet_on_wall<2>(d), ContainsSubstring("contact-angle rows") && ContainsSubstring("[1, 2]"));
   d.contact_angle_rows = 2;
   CHECK(droplet_on_wall<2>(d).model.near_wall_cover == wall_cover_of_rows(2));
 }
