@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // rime.io: the TOML case-file reader. toml++ is used for parsing (a well-kept, Debian-packaged TOML 1.0 parser with line/column errors);
-// the checks are ours, because toml++'s value_or silently falls back to the default on a type mismatch.
+// the type checks are ours, because toml++'s value_or silently falls back to the default on a type mismatch, and the
+// ranges are the case layer's (parameter_ranges), so that a file, a flag and a DropletImpact are held to the same.
 module;
 #include <toml++/toml.h>
-#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <set>
@@ -23,25 +23,26 @@ std::string where(const std::string& path, const toml::node& n) {
   return s.str();
 }
 
-double number(const std::string& path, const toml::table& t, const std::string& section, const std::string& key, double lo,
-              double hi, bool lo_open = false, bool hi_open = false) {
+// A number key's value, checked against the case layer's range for it (parameter_ranges); the message
+// gains the key's file, line and column.
+double number(const std::string& path, const toml::table& t, const std::string& section, const std::string& key) {
   const toml::node& n = *t.get(key);
   const std::string name = section + "." + key;
   if (!n.is_number()) throw InputError(where(path, n) + ": " + name + " must be a number");
   const double v = n.is_integer() ? static_cast<double>(*n.value<std::int64_t>()) : *n.value<double>();
-  const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  if (!ok) {
-    std::ostringstream range;
-    range << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
-    throw InputError(where(path, n) + ": " + name + " = " + std::to_string(v) + " is out of range (allowed: " + range.str() + ")");
-  }
+  if (const std::string problem = parameter_problem(name, v); !problem.empty()) throw InputError(where(path, n) + ": " + problem);
   return v;
 }
 
-int whole(const std::string& path, const toml::table& t, const std::string& section, const std::string& key, double lo, double hi) {
-  const double v = number(path, t, section, key, lo, hi);
-  if (v != std::floor(v)) throw InputError(where(path, *t.get(key)) + ": " + section + "." + key + " must be a whole number");
-  return static_cast<int>(v);
+int whole(const std::string& path, const toml::table& t, const std::string& section, const std::string& key) {
+  return static_cast<int>(number(path, t, section, key));  // the range says it is whole
+}
+
+// A parameter that a dimensionless key sets (droplet.reynolds the viscosity), checked with the key's position.
+void check_derived(const std::string& path, const toml::table& t, const std::string& section, const std::string& key, double value) {
+  const std::string input = section + "." + key;
+  if (const std::string problem = parameter_problem(parameter_set_by(input), value); !problem.empty())
+    throw InputError(where(path, *t.get(key)) + ": from " + input + ": " + problem);
 }
 
 std::string text(const std::string& path, const toml::table& t, const std::string& section, const std::string& key,
@@ -119,7 +120,7 @@ std::vector<std::string> names_of(const toml::table& root) {
   for (const auto& [section, table] : root)
     for (const auto& [key, value] : *table.as_table()) {
       const std::string name = std::string(section.str()) + "." + std::string(key.str());
-      names.push_back(name == "surface.weber" ? "surface.sigma" : name == "droplet.reynolds" ? "droplet.viscosity" : name);
+      names.emplace_back(parameter_set_by(name));
     }
   return names;
 }
@@ -127,38 +128,44 @@ std::vector<std::string> names_of(const toml::table& root) {
 void apply_droplet(const toml::table& table, const std::string& path, DropletImpact& d) {
   const toml::table* t = &table;
   known_keys(path, *t, "droplet", {"radius", "speed", "temperature", "viscosity", "reynolds"});
-  if (t->contains("radius")) d.radius = number(path, *t, "droplet", "radius", 0.0, 0.01, true);
-  if (t->contains("speed")) d.speed = number(path, *t, "droplet", "speed", 0.0, 50.0, false, true);
-  if (t->contains("temperature")) d.droplet_temperature = number(path, *t, "droplet", "temperature", 0.5, 100.0, false, true);
-  if (t->contains("viscosity") && t->contains("reynolds")) throw InputError(path + ": give droplet.viscosity or droplet.reynolds, not both");
-  if (t->contains("viscosity")) d.viscosity = number(path, *t, "droplet", "viscosity", 0.0, 10.0, true);
+  if (t->contains("radius")) d.radius = number(path, *t, "droplet", "radius");
+  if (t->contains("speed")) d.speed = number(path, *t, "droplet", "speed");
+  if (t->contains("temperature")) d.droplet_temperature = number(path, *t, "droplet", "temperature");
+  if (t->contains("viscosity") && t->contains("reynolds"))
+    throw InputError(path + ": give droplet.viscosity or droplet.reynolds, not both");
+  if (t->contains("viscosity")) d.viscosity = number(path, *t, "droplet", "viscosity");
   if (t->contains("reynolds")) {  // Re = rho v D / mu sets the viscosity
-    const double Re = number(path, *t, "droplet", "reynolds", 0.0, 1e6, true);
+    const double Re = number(path, *t, "droplet", "reynolds");
     if (!(d.speed > 0.0)) throw InputError(path + ": droplet.reynolds needs droplet.speed > 0");
-    d.viscosity = water().rho * d.speed * 2.0 * d.radius / Re;
-    if (d.viscosity > 10.0) throw InputError(where(path, *t->get("reynolds")) + ": droplet.reynolds = " + std::to_string(Re) + " gives a viscosity above 10 Pa s");
+    d.viscosity = viscosity_for_reynolds(d, Re);
+    check_derived(path, *t, "droplet", "reynolds", d.viscosity);
   }
 }
 
 void apply_wall(const toml::table& table, const std::string& path, DropletImpact& d) {
   const toml::table* t = &table;
   known_keys(path, *t, "wall", {"material", "temperature", "model", "width", "layers"});
-  if (t->contains("width")) d.wall_width = number(path, *t, "wall", "width", 2.0, 100.0);
-  if (t->contains("layers")) d.wall_layers = whole(path, *t, "wall", "layers", 1.0, 100.0);
-  if (t->contains("material")) d.wall_material = text(path, *t, "wall", "material", {"aluminium", "copper"}) == "copper" ? copper() : aluminium();
-  if (t->contains("temperature")) d.wall_temperature = number(path, *t, "wall", "temperature", -150.0, 0.0, false, true);
+  if (t->contains("width")) d.wall_width = number(path, *t, "wall", "width");
+  if (t->contains("layers")) d.wall_layers = whole(path, *t, "wall", "layers");
+  if (t->contains("material"))
+    d.wall_material = text(path, *t, "wall", "material", {"aluminium", "copper"}) == "copper" ? copper() : aluminium();
+  if (t->contains("temperature")) d.wall_temperature = number(path, *t, "wall", "temperature");
   if (t->contains("model"))
-    d.wall_model = text(path, *t, "wall", "model", {"isothermal", "conducting"}) == "conducting" ? WallModel::conducting : WallModel::isothermal;
+    d.wall_model =
+        text(path, *t, "wall", "model", {"isothermal", "conducting"}) == "conducting" ? WallModel::conducting : WallModel::isothermal;
 }
 
 void apply_surface(const toml::table& table, const std::string& path, DropletImpact& d) {
   const toml::table* t = &table;
   known_keys(path, *t, "surface", {"sigma", "weber", "contact_angle", "contact_angle_rows", "wall_contact_normals"});
   if (t->contains("sigma") && t->contains("weber")) throw InputError(path + ": give surface.sigma or surface.weber, not both");
-  if (t->contains("sigma")) d.sigma = number(path, *t, "surface", "sigma", 0.0, 1.0, true);
-  if (t->contains("weber")) d.sigma = sigma_for_weber(d, number(path, *t, "surface", "weber", 0.0, 1e5, true));
-  if (t->contains("contact_angle")) d.contact_angle_deg = number(path, *t, "surface", "contact_angle", 0.0, 180.0, true, true);
-  if (t->contains("contact_angle_rows")) d.contact_angle_rows = whole(path, *t, "surface", "contact_angle_rows", 1.0, 2.0);
+  if (t->contains("sigma")) d.sigma = number(path, *t, "surface", "sigma");
+  if (t->contains("weber")) {
+    d.sigma = sigma_for_weber(d, number(path, *t, "surface", "weber"));
+    check_derived(path, *t, "surface", "weber", d.sigma);
+  }
+  if (t->contains("contact_angle")) d.contact_angle_deg = number(path, *t, "surface", "contact_angle");
+  if (t->contains("contact_angle_rows")) d.contact_angle_rows = whole(path, *t, "surface", "contact_angle_rows");
   if (t->contains("wall_contact_normals")) d.wall_contact_normals = boolean(path, *t, "surface", "wall_contact_normals");
 }
 
@@ -167,8 +174,8 @@ void apply_ice(const toml::table& table, const std::string& path, DropletImpact&
 // eq. 31-33
   known_keys(path, *t, "ice", {"correction", "alpha0", "influence"});
   if (t->contains("correction")) d.ice.enabled = boolean(path, *t, "ice", "correction");
-  if (t->contains("alpha0")) d.ice.alpha0 = number(path, *t, "ice", "alpha0", 0.0, 10.0, true);
-  if (t->contains("influence")) d.ice.X = number(path, *t, "ice", "influence", 0.0, 1.0);
+  if (t->contains("alpha0")) d.ice.alpha0 = number(path, *t, "ice", "alpha0");
+  if (t->contains("influence")) d.ice.X = number(path, *t, "ice", "influence");
 }
 
 void apply_numerics(const toml::table& table, const std::string& path, DropletImpact& d) {
@@ -177,21 +184,19 @@ void apply_numerics(const toml::table& table, const std::string& path, DropletIm
              {"resolution", "sound_speed", "gap", "artificial_stress", "particle_shifting", "surface_force", "density_diffusion",
               "wall_viscosity", "artificial_viscosity", "artificial_viscosity_resolution", "artificial_viscosity_held_coarser",
               "particle_shifting_resolution"});
-  if (t->contains("resolution")) d.cells = whole(path, *t, "numerics", "resolution", 4.0, 400.0);
-  if (t->contains("sound_speed")) d.sound_speed = number(path, *t, "numerics", "sound_speed", 0.0, 1e4);
-  if (t->contains("gap")) d.gap = number(path, *t, "numerics", "gap", 0.0, 100.0);
-  if (t->contains("artificial_stress")) d.artificial_stress = number(path, *t, "numerics", "artificial_stress", 0.0, 0.8);
-  if (t->contains("artificial_viscosity"))
-    d.artificial_viscosity = number(path, *t, "numerics", "artificial_viscosity", 0.0, 1.0, true);
+  if (t->contains("resolution")) d.cells = whole(path, *t, "numerics", "resolution");
+  if (t->contains("sound_speed")) d.sound_speed = number(path, *t, "numerics", "sound_speed");
+  if (t->contains("gap")) d.gap = number(path, *t, "numerics", "gap");
+  if (t->contains("artificial_stress")) d.artificial_stress = number(path, *t, "numerics", "artificial_stress");
+  if (t->contains("artificial_viscosity")) d.artificial_viscosity = number(path, *t, "numerics", "artificial_viscosity");
   if (t->contains("artificial_viscosity_resolution")) {  // held at every R/dx unless the next key says otherwise
-    d.artificial_viscosity_cells = whole(path, *t, "numerics", "artificial_viscosity_resolution", 0.0, 400.0);
+    d.artificial_viscosity_cells = whole(path, *t, "numerics", "artificial_viscosity_resolution");
     d.artificial_viscosity_held_coarser = true;
   }
   if (t->contains("artificial_viscosity_held_coarser"))
     d.artificial_viscosity_held_coarser = boolean(path, *t, "numerics", "artificial_viscosity_held_coarser");
-  if (t->contains("particle_shifting")) d.particle_shifting = number(path, *t, "numerics", "particle_shifting", 0.0, 6.0);
-  if (t->contains("particle_shifting_resolution"))
-    d.particle_shifting_cells = whole(path, *t, "numerics", "particle_shifting_resolution", 4.0, 400.0);
+  if (t->contains("particle_shifting")) d.particle_shifting = number(path, *t, "numerics", "particle_shifting");
+  if (t->contains("particle_shifting_resolution")) d.particle_shifting_cells = whole(path, *t, "numerics", "particle_shifting_resolution");
   if (t->contains("surface_force")) {
     const auto form = text(path, *t, "numerics", "surface_force", {"shepard", "consistent", "consistent_normal"});
     d.surface_force = form == "consistent" ? SurfaceForce::consistent
