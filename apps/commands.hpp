@@ -2,7 +2,10 @@
 // The rime app's subcommands; each returns the process exit code.
 #pragma once
 #include <csignal>
+#include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace rime::app {
@@ -13,6 +16,22 @@ struct VerifyArgs {
   std::string data_dir = "data";
 };
 int verify(const VerifyArgs&);
+
+// The parameter each option sets, by its case-file name (case_parameters, parameter_ranges): the option is
+// checked against that parameter's range, and the run summary says the option set it. --weber sets the
+// dimensionless surface.weber, and with it surface.sigma (parameter_set_by).
+inline constexpr std::pair<std::string_view, std::string_view> option_parameters[] = {
+    {"--velocity", "droplet.speed"}, {"--resolution", "numerics.resolution"}, {"--wall-temperature", "wall.temperature"},
+    {"--weber", "surface.weber"}, {"--physical-ice", "ice.correction"}, {"--flow-only", "run.heat"},
+    {"--particle-shifting", "numerics.particle_shifting"}, {"--particle-shifting-resolution", "numerics.particle_shifting_resolution"},
+    {"--artificial-viscosity", "numerics.artificial_viscosity"},
+    {"--artificial-viscosity-resolution", "numerics.artificial_viscosity_resolution"},
+    {"--contact-angle-rows", "surface.contact_angle_rows"}, {"--wall-viscosity", "numerics.wall_viscosity"}};
+inline std::string_view parameter_of(std::string_view option) {
+  for (const auto& [o, name] : option_parameters)
+    if (o == option) return name;
+  throw std::logic_error("the option " + std::string(option) + " sets no parameter of option_parameters");
+}
 
 // A droplet-impact run as the user describes it (command line or case file).
 struct RunArgs {

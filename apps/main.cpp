@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // rime: run cases, sweep the paper's studies, and verify the model. Exit codes: 0 ok, 1 failure, 2 bad input.
 #include "commands.hpp"
+#include "run_options.hpp"
 #include <CLI/CLI.hpp>
-#include <cstdlib>
 #include <exception>
 #include <string>
 #include <vector>
@@ -11,59 +11,8 @@ import rime;
 import rime.verify;
 
 namespace {
-// "> 0", for the options whose 0 would read as "not given"; a value that is no number is left to the
-// option's own conversion, which names it
-CLI::Validator positive() {
-  return CLI::Validator(
-      [](std::string& value) {
-        char* end = nullptr;
-        const double x = std::strtod(value.c_str(), &end);
-        return end != value.c_str() && *end == '\0' && !(x > 0.0) ? "must be > 0, got " + value : std::string{};
-      },
-      "> 0");
-}
-
-void add_checkpoint_options(CLI::App* c, rime::app::RunArgs& r) {
-  c->add_option("--checkpoint-steps", r.checkpoint_steps, "write a checkpoint every N steps (0: off)")->check(CLI::Range(0L, 1000000000L));
-  c->add_option("--checkpoint-seconds", r.checkpoint_seconds, "write a checkpoint every T s of wall time (0: off)")->check(CLI::Range(0.0, 1e7));
-}
-
-void add_run_options(CLI::App* c, rime::app::RunArgs& r) {
-  c->add_option("--case", r.preset, "hu | chen | copper | weber")->check(CLI::IsMember({"hu", "chen", "copper", "weber"}));
-  c->add_option("--file", r.case_file, "TOML case file (see cases/*.toml)")->check(CLI::ExistingFile);
-  c->add_option("--velocity", r.velocity, "impact speed, m/s")->check(CLI::Range(0.0, 50.0));
-  c->add_option("--wall-temperature", r.wall_temperature, "wall temperature, C")->check(CLI::Range(-150.0, 0.0));
-  c->add_option("--weber", r.weber, "Weber number rho v^2 D / sigma (sets sigma)")->check(CLI::Range(1e-3, 1e5));
-  c->add_option("--resolution", r.resolution, "droplet radius / particle spacing")->check(CLI::Range(4, 400));
-  c->add_option("--dimensions", r.dimensions, "2 (the paper's setting) or 3")->check(CLI::IsMember({2, 3}));
-  c->add_option("--t-end", r.t_end, "end time, s (a run stops once frozen)")->check(CLI::Range(1e-6, 1e4));
-  // > 0: a zero here used to mean "not given" and ran the default 4 R/U
-  auto* until = c->add_option("--flow-until", r.flow_until, "latest start of the heat stage, s (default 4 R/U)")
-                    ->check(positive())->check(CLI::Range(0.0, 1e4));
-  c->add_option("--flow-times", r.flow_times, "the same in droplet times R/U (default 4)")
-      ->check(positive())->check(CLI::Range(0.0, 1e3))->excludes(until);
-  c->add_option("--every", r.every, "field snapshot interval in the flow stage, s")->check(CLI::Range(1e-7, 1.0));
-  c->add_option("--out", r.out, "output directory");
-  c->add_flag("--quiet", r.quiet, "no progress lines");
-  c->add_flag("--flow-only", r.flow_only, "no heat transfer or freezing: the run ends at --flow-until / --flow-times (default 4 R/U)");
-  c->add_flag("--physical-ice", r.physical_ice, "ice keeps its own conductivity (the paper's eq. 31-33 correction off)");
-  c->add_option("--wall-viscosity", r.wall_viscosity,
-                "eq. 9 against the wall: symmetric (the studies' default, README) | approaching_only (the paper's switch)")
-      ->check(CLI::IsMember({"approaching_only", "symmetric"}));
-  c->add_option("--artificial-viscosity", r.artificial_viscosity, "alpha of eq. 9 (the paper's 0.1; its viscosity alpha h c / 8 goes with h)")
-      ->check(CLI::Range(0.001, 1.0));
-  c->add_option("--artificial-viscosity-resolution", r.artificial_viscosity_resolution,
-                "alpha is --artificial-viscosity's at this R/dx and goes with R/dx, holding alpha h c / 8 at every R/dx; 0: alpha at "
-                "every R/dx, the paper's model (the presets hold it on finer lattices than R/dx = 20, Chen's 16: README)")
-      ->check(CLI::Range(0, 400));
-  c->add_option("--particle-shifting", r.particle_shifting, "A of Lind's particle shifting (0: off, the paper's model)")->check(CLI::Range(0.0, 6.0));
-  c->add_option("--particle-shifting-resolution", r.particle_shifting_resolution,
-                "A is --particle-shifting's at this R/dx and goes with R/dx, holding its diffusivity A h |v| (README)")
-      ->check(CLI::Range(4, 400));
-  c->add_option("--contact-angle-rows", r.contact_angle_rows,
-                "liquid rows next to the wall whose normals take the contact angle: 1 (default) | 2 (holds angles above 90 deg at rest; README)")
-      ->check(CLI::Range(1, 2));
-}
+using rime::app::add_checkpoint_options;
+using rime::app::add_run_options;
 
 // The options named on the command line, by their long names: they replace a case file's values.
 std::vector<std::string> given_options(const CLI::App* c) {

@@ -65,7 +65,7 @@ void apply_options(const RunArgs& a, DropletImpact& d) {
   if (a.physical_ice) d.ice.enabled = false;
   if (a.flow_only) d.heat = false;
   if (a.particle_shifting >= 0.0) d.particle_shifting = a.particle_shifting;
-  if (a.particle_shifting_resolution > 0) d.particle_shifting_cells = a.particle_shifting_resolution;
+  if (given(a, "--particle-shifting-resolution")) d.particle_shifting_cells = a.particle_shifting_resolution;  // 0 too
   if (a.artificial_viscosity > 0.0) d.artificial_viscosity = a.artificial_viscosity;
   if (a.artificial_viscosity_resolution >= 0) {
     d.artificial_viscosity_cells = a.artificial_viscosity_resolution;
@@ -76,19 +76,9 @@ void apply_options(const RunArgs& a, DropletImpact& d) {
   if (!a.wall_viscosity.empty()) d.wall_viscosity = wall_viscosity_named(a.wall_viscosity);
 }
 
-// The parameter each option names (case_parameters' names), so an option that repeats the file's or
-// the preset's value still reads as the source.
-constexpr std::pair<std::string_view, std::string_view> option_parameters[] = {
-    {"--velocity", "droplet.speed"}, {"--resolution", "numerics.resolution"}, {"--wall-temperature", "wall.temperature"},
-    {"--weber", "surface.sigma"}, {"--physical-ice", "ice.correction"}, {"--flow-only", "run.heat"},
-    {"--particle-shifting", "numerics.particle_shifting"}, {"--particle-shifting-resolution", "numerics.particle_shifting_resolution"},
-    {"--artificial-viscosity", "numerics.artificial_viscosity"},
-    {"--artificial-viscosity-resolution", "numerics.artificial_viscosity_resolution"},
-    {"--contact-angle-rows", "surface.contact_angle_rows"}, {"--wall-viscosity", "numerics.wall_viscosity"}};
-
 bool named_by_option(const RunArgs& a, std::string_view parameter) {
   for (const auto& [option, name] : option_parameters)
-    if (name == parameter && given(a, option)) return true;
+    if (parameter_set_by(name) == parameter && given(a, option)) return true;
   return false;
 }
 
@@ -322,8 +312,6 @@ void write_curve_plots(const std::string& stem, const std::string& what, const s
 
 RunSummary run_case(const RunArgs& a, const std::string& stem, const volatile std::sig_atomic_t* stop) {
   const ResolvedCase resolved = resolve(a);
-  const DropletImpact& d = resolved.impact;
-  require(d.wall_temperature < 0.0, "wall temperature", d.wall_temperature, "< 0 C for a freezing study");
   require(a.t_end > 0.0, "t_end", a.t_end, "> 0 s");
   require(a.dimensions == 2 || a.dimensions == 3, "dimensions", a.dimensions, "2 or 3");
   return a.dimensions == 3 ? run_case_in<3>(a, resolved, stem, stop) : run_case_in<2>(a, resolved, stem, stop);

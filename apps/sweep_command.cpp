@@ -35,6 +35,10 @@ std::pair<std::string, std::vector<double>> parse_vary(const std::string& vary) 
     try { values.push_back(std::stod(item)); } catch (...) { throw InputError("--vary: '" + item + "' is not a number"); }
   }
   if (values.empty()) throw InputError("--vary '" + vary + "': no values");
+  // each value is held to the range of the option it stands for, before any run starts
+  const std::string_view parameter = parameter_of(name == "wall_temperature" ? "--wall-temperature" : "--" + name);
+  for (double v : values)
+    if (const std::string problem = parameter_problem(parameter, v); !problem.empty()) throw InputError("--vary: " + problem);
   return {name, values};
 }
 

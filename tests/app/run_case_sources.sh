@@ -22,3 +22,16 @@ h5dump -a /case/dx "$out/run.h5" | grep -q "(0): 0.000216667"
 rm -rf "$out"
 "$rime" run --file "$cases/hu_2ms.toml" --flow-only --flow-times 0.05 --out "$out" > "$out.log"
 grep -q "^  numerics.resolution = 10 (file)$" "$out.log"
+# a value out of range is refused in the same words from a flag, a case file and --vary: the parameter's
+# case-file name, the value and the allowed range (the case layer's table); exit code 2, bad input
+refused="droplet.speed = 99.000000 is out of range for the impact speed (allowed: [0, 50) m/s)"
+rc=0; "$rime" run --case hu --velocity 99 --out "$out" 2> "$out.err" || rc=$?
+[ "$rc" -eq 2 ]
+grep -qF -- "--velocity: $refused" "$out.err"
+printf '[droplet]\nspeed = 99\n' > "$out.toml"
+rc=0; "$rime" run --file "$out.toml" --out "$out" 2> "$out.err" || rc=$?
+[ "$rc" -eq 2 ]
+grep -qF -- "$out.toml:2:9: $refused" "$out.err"
+rc=0; "$rime" sweep --case hu --vary velocity=1,99 --out "$out" 2> "$out.err" || rc=$?
+[ "$rc" -eq 2 ]
+grep -qF -- "--vary: $refused" "$out.err"
