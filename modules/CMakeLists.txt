@@ -18,7 +18,7 @@ target_sources(rime
     integrate/options.cppm integrate/scheme.cppm integrate/solver.cppm integrate/sweeps.cppm integrate/heat_steps.cppm integrate/flow_steps.cppm integrate/setup.cppm integrate/integrate.cppm
     observe/observe.cppm
     stepper/generator.cppm stepper/stepper.cppm
-    cases/cases.cppm
+    cases/impact.cppm cases/parameters.cppm cases/cases.cppm
     io/io.cppm
     rime.cppm
   PRIVATE
