@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 // rime: run cases, sweep the paper's studies, and verify the model. Exit codes: 0 ok, 1 failure, 2 bad input.
 #include "commands.hpp"
-#include "run_options.hpp"
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <string>
 #include <vector>
 #include <fmt/format.h>
+#include "run_options.hpp"  // last: it imports rime.cases
 import rime;
 import rime.verify;
 

@@ -2,6 +2,7 @@
 // The options of `rime run` and `rime sweep`. An option that sets a droplet parameter is checked against
 // the case layer's range for it (parameter_ranges), so a flag, a case file and a DropletImpact are held to
 // one range with one message; the run's own options (its time, output and checkpoints) check their own.
+// Include it after every other header: it imports rime.cases.
 #pragma once
 #include "commands.hpp"
 #include <CLI/CLI.hpp>
