@@ -14,6 +14,7 @@
 #include <limits>
 #include <string>
 #include <vector>
+#include "case_resolution.hpp"  // last: it imports rime
 import rime;
 
 namespace rime::app {
@@ -37,73 +38,6 @@ template <int D> void cloud_chart(const Snapshot<D>& s, const std::string& path,
     colour.push_back(s.kind[i] == Kind::wall ? std::string("#999999") : fmt::format("rgb({},40,{})", red, blue));
   }
   write_svg_particles(path, fmt::format("t = {:.4g} s: frozen (red) and liquid (blue)", s.t), x, y, colour, 0.5 * dx);
-}
-
-bool given(const RunArgs& a, std::string_view option) { return std::find(a.given.begin(), a.given.end(), option) != a.given.end(); }
-
-DropletImpact preset_of(const RunArgs& a) {
-  DropletImpact d;
-  if (a.preset == "hu") d = hu_case(a.velocity, a.resolution);
-  else if (a.preset == "chen") { d = chen_case(); d.cells = a.resolution; }
-  else if (a.preset == "copper") d = copper_case(a.wall_temperature, a.velocity, a.resolution);
-  else if (a.preset == "weber") d = weber_case(a.weber > 0.0 ? a.weber : 140.0, a.velocity, a.resolution);
-  else throw InputError("case '" + a.preset + "' is not one of hu, chen, copper, weber");
-  if (a.preset == "hu" || a.preset == "weber") d.wall_temperature = a.wall_temperature;
-  if (a.weber > 0.0) d.sigma = sigma_for_weber(d, a.weber);
-  return d;
-}
-
-// The command line over the case file: the options it names, then a sweep's variable, then the switches.
-void apply_options(const RunArgs& a, DropletImpact& d) {
-  if (given(a, "--velocity")) d.speed = a.velocity;
-  if (given(a, "--resolution")) d.cells = a.resolution;
-  if (given(a, "--wall-temperature")) d.wall_temperature = a.wall_temperature;
-  if (given(a, "--weber")) d.sigma = sigma_for_weber(d, a.weber);
-  if (a.swept == "velocity") d.speed = a.swept_value;
-  else if (a.swept == "wall_temperature") d.wall_temperature = a.swept_value;
-  else if (a.swept == "weber") d.sigma = sigma_for_weber(d, a.swept_value);
-  if (a.physical_ice) d.ice.enabled = false;
-  if (a.flow_only) d.heat = false;
-  if (a.particle_shifting >= 0.0) d.particle_shifting = a.particle_shifting;
-  if (given(a, "--particle-shifting-resolution")) d.particle_shifting_cells = a.particle_shifting_resolution;  // 0 too
-  if (a.artificial_viscosity > 0.0) d.artificial_viscosity = a.artificial_viscosity;
-  if (a.artificial_viscosity_resolution >= 0) {
-    d.artificial_viscosity_cells = a.artificial_viscosity_resolution;
-    d.artificial_viscosity_held_coarser = true;
-  }
-  if (a.contact_angle_rows > 0) d.contact_angle_rows = a.contact_angle_rows;
-  d.sweep_speed = std::max(d.sweep_speed, a.sweep_speed);
-  if (!a.wall_viscosity.empty()) d.wall_viscosity = wall_viscosity_named(a.wall_viscosity);
-}
-
-bool named_by_option(const RunArgs& a, std::string_view parameter) {
-  for (const auto& [option, name] : option_parameters)
-    if (parameter_set_by(name) == parameter && given(a, option)) return true;
-  return false;
-}
-
-// The case as run: the preset, the case file's keys over it, the command line over both; and where each
-// parameter came from: the last of the three that named or changed it.
-struct ResolvedCase {
-  DropletImpact impact;
-  std::vector<ResolvedParameter> parameters;
-};
-ResolvedCase resolve(const RunArgs& a) {
-  const DropletImpact preset = preset_of(a);
-  DropletImpact file = preset;
-  std::vector<std::string> in_file;
-  if (!a.case_file.empty()) apply_case_file(a.case_file, file, &in_file);
-  const auto named_in_file = [&](const std::string& name) { return std::find(in_file.begin(), in_file.end(), name) != in_file.end(); };
-  ResolvedCase r{file, {}};
-  apply_options(a, r.impact);
-  const auto from_preset = case_parameters(preset), from_file = case_parameters(file), as_run = case_parameters(r.impact);
-  for (std::size_t k = 0; k < as_run.size(); ++k) {
-    const auto& p = as_run[k];
-    const char* source = p.value != from_file[k].value || named_by_option(a, p.name) ? "flag"
-                       : from_file[k].value != from_preset[k].value || named_in_file(p.name) ? "file" : "preset";
-    r.parameters.push_back({p.name, p.value, source});
-  }
-  return r;
 }
 
 // The loop's own variables, saved in a checkpoint in this order.
