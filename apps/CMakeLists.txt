@@ -3,6 +3,7 @@ find_package(CLI11 REQUIRED)
 add_executable(rime_app main.cpp run_command.cpp case_resolution.cpp sweep_command.cpp verify_command.cpp svg_plot.cpp)
 set_target_properties(rime_app PROPERTIES OUTPUT_NAME rime)
 target_link_libraries(rime_app PRIVATE rime rime_verify fmt::fmt CLI11::CLI11 rime_warnings)
+target_compile_definitions(rime_app PRIVATE RIME_VERSION="${PROJECT_VERSION}")
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scratch.cpp)  # a developer's local probe, never committed
   add_executable(rime_scratch scratch.cpp)
   target_link_libraries(rime_scratch PRIVATE rime fmt::fmt)

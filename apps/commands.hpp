@@ -12,6 +12,7 @@ namespace rime::app {
 
 struct VerifyArgs {
   std::vector<std::string> names;  // empty: all
+  bool list = false;               // list the cases instead of running them
   double scale = 1.0;              // resolution multiplier
   std::string data_dir = "data";
 };
@@ -48,6 +49,7 @@ struct RunArgs {
   double flow_times = 0.0;         // > 0: the same in droplet times R_d / U, so a speed sweep flows alike
   double every = 2e-4;             // s between field snapshots during the flow stage
   std::string out = "out";
+  int threads = 0;                 // > 0: OpenMP threads (a sweep: for all its runs together); 0: all cores
   bool quiet = false;
   bool physical_ice = false;        // ice keeps its own conductivity: the paper's eq. 31-33 correction off
   bool flow_only = false;           // no heat transfer or freezing: the run ends at flow_until (a spreading study)

@@ -61,7 +61,8 @@ void add_subcommands(CLI::App& app, CommandLine& c) {
   s->add_option("--data", c.sweep.data_dir, "reference data directory");
 
   auto* v = c.verify_command = app.add_subcommand("verify", "run the verification cases against theory and experiment");
-  v->add_option("names", c.verify.names, "cases to run (default: all but early-spreading-3d, contact-angle-long[-symmetric|-two-rows|-wall-normals], oscillation-damping and the *-consistent and *-consistent-normal ones)");
+  v->add_option("names", c.verify.names, "cases to run (--list names them)")->default_str("the default set");
+  v->add_flag("--list", c.verify.list, "list the cases, the default set and the others, and exit");
   v->add_option("--scale", c.verify.scale, "resolution multiplier")->check(CLI::Range(0.25, 16.0));
   v->add_option("--data", c.verify.data_dir, "reference data directory")->check(CLI::ExistingDirectory);
 
@@ -100,6 +101,8 @@ int run_subcommand(CommandLine& c, int argc, char** argv) {
 int main(int argc, char** argv) {
   CLI::App app{"rime: SPH simulation of water droplets hitting a cold wall, spreading and freezing"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("rime ") + RIME_VERSION);
+  app.option_defaults()->always_capture_default();  // every --help shows each option's default
   CommandLine c;
   add_subcommands(app, c);
   try {

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <omp.h>
 #include <string>
 #include <vector>
 #include "case_resolution.hpp"  // last: it imports rime
@@ -274,6 +275,7 @@ extern "C" void on_stop_signal(int signal) { received_signal = signal; }
 }  // namespace
 
 int run(const RunArgs& a) {
+  if (a.threads > 0) omp_set_num_threads(a.threads);
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   const RunSummary r = run_case(a, "run", &received_signal);

@@ -55,23 +55,28 @@ inline void add_checkpoint_options(CLI::App* c, RunArgs& r) {
 inline void add_case_options(CLI::App* c, RunArgs& r) {
   add_parameter_option(c, "--velocity", r.velocity, "impact speed, m/s");
   add_parameter_option(c, "--wall-temperature", r.wall_temperature, "wall temperature, C");
-  add_parameter_option(c, "--weber", r.weber, "Weber number rho v^2 D / sigma (sets sigma)");
+  add_parameter_option(c, "--weber", r.weber, "Weber number rho v^2 D / sigma (sets sigma)")->default_str("the case's sigma");
   add_parameter_option(c, "--resolution", r.resolution, "droplet radius / particle spacing");
   c->add_flag("--physical-ice", r.physical_ice, "ice keeps its own conductivity (the paper's eq. 31-33 correction off)");
   c->add_option("--wall-viscosity", r.wall_viscosity,
                 "eq. 9 against the wall: symmetric (the studies' default, README) | approaching_only (the paper's switch)")
       ->check(CLI::IsMember({"approaching_only", "symmetric"}));
   add_parameter_option(c, "--artificial-viscosity", r.artificial_viscosity,
-                       "alpha of eq. 9 (the paper's 0.1; its viscosity alpha h c / 8 goes with h)");
+                       "alpha of eq. 9 (the paper's 0.1; its viscosity alpha h c / 8 goes with h)")
+      ->default_str("the case's");
   add_parameter_option(c, "--artificial-viscosity-resolution", r.artificial_viscosity_resolution,
                        "alpha is --artificial-viscosity's at this R/dx and goes with R/dx, holding alpha h c / 8 at every R/dx; 0: "
-                       "alpha at every R/dx, the paper's model (the presets hold it on finer lattices than R/dx = 20, Chen's 16: README)");
-  add_parameter_option(c, "--particle-shifting", r.particle_shifting, "A of Lind's particle shifting (0: off, the paper's model)");
+                       "alpha at every R/dx, the paper's model (the presets hold it on finer lattices than R/dx = 20, Chen's 16: README)")
+      ->default_str("the case's");
+  add_parameter_option(c, "--particle-shifting", r.particle_shifting, "A of Lind's particle shifting (0: off, the paper's model)")
+      ->default_str("the case's");
   add_parameter_option(c, "--particle-shifting-resolution", r.particle_shifting_resolution,
-                       "A is --particle-shifting's at this R/dx and goes with R/dx, holding its diffusivity A h |v| (README)");
+                       "A is --particle-shifting's at this R/dx and goes with R/dx, holding its diffusivity A h |v| (README)")
+      ->default_str("the case's");
   add_parameter_option(c, "--contact-angle-rows", r.contact_angle_rows,
                        "liquid rows next to the wall whose normals take the contact angle: 1 (default) | 2 (holds angles above 90 deg "
-                       "at rest; README)");
+                       "at rest; README)")
+      ->default_str("the case's");
 }
 
 inline void add_run_options(CLI::App* c, RunArgs& r) {
@@ -81,13 +86,15 @@ inline void add_run_options(CLI::App* c, RunArgs& r) {
   c->add_option("--dimensions", r.dimensions, "2 (the paper's setting) or 3")->check(CLI::IsMember({2, 3}));
   c->add_option("--t-end", r.t_end, "end time, s (a run stops once frozen)")->check(CLI::Range(1e-6, 1e4));
   // > 0: a zero here used to mean "not given" and ran the default 4 R/U
-  auto* until = c->add_option("--flow-until", r.flow_until, "latest start of the heat stage, s (default 4 R/U)")
-                    ->check(positive())->check(CLI::Range(0.0, 1e4));
-  c->add_option("--flow-times", r.flow_times, "the same in droplet times R/U (default 4)")
-      ->check(positive())->check(CLI::Range(0.0, 1e3))->excludes(until);
+  auto* until = c->add_option("--flow-until", r.flow_until, "latest start of the heat stage, s")
+                    ->check(positive())->check(CLI::Range(0.0, 1e4))->default_str("4 R/U");
+  c->add_option("--flow-times", r.flow_times, "the same in droplet times R/U")
+      ->check(positive())->check(CLI::Range(0.0, 1e3))->excludes(until)->default_str("4");
   c->add_option("--every", r.every, "field snapshot interval in the flow stage, s")->check(CLI::Range(1e-7, 1.0));
   c->add_option("--out", r.out, "output directory");
   c->add_flag("--quiet", r.quiet, "no progress lines");
+  c->add_option("--threads", r.threads, "OpenMP threads of a run (a sweep: of all its runs together)")
+      ->check(CLI::Range(1, 1024))->default_str("all cores");
   c->add_flag("--flow-only", r.flow_only, "no heat transfer or freezing: the run ends at --flow-until / --flow-times (default 4 R/U)");
 }
 

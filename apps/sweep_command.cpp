@@ -128,7 +128,7 @@ void print_run(const std::string& name, double v, const RunSummary& s, const std
 // does not depend on its thread count (gather-style sweeps), so the table is the same as a serial sweep's.
 SweepRuns run_all(const SweepArgs& a, const std::string& name, const std::vector<double>& values) {
   const std::size_t n = values.size();
-  const int cores = std::max(1, omp_get_num_procs());
+  const int cores = a.base.threads > 0 ? a.base.threads : std::max(1, omp_get_num_procs());
   const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(cores), n));
   SweepRuns runs{std::vector<RunSummary>(n), std::vector<std::string>(n)};
   std::atomic<std::size_t> next{0};

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "commands.hpp"
+#include <algorithm>
 #include <chrono>
+#include <string>
+#include <vector>
 #include <exception>
 #include <fmt/format.h>
 import rime;
@@ -8,7 +11,28 @@ import rime.verify;
 
 namespace rime::app {
 
+namespace {
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+// Every name of `names` is a case, or an InputError lists the cases there are.
+void require_known(const std::vector<std::string>& names) {
+  const auto usual = verification_names(), other = other_verification_names();
+  for (const auto& n : names)
+    if (std::find(usual.begin(), usual.end(), n) == usual.end() && std::find(other.begin(), other.end(), n) == other.end())
+      throw InputError("unknown verification case '" + n + "'; the cases: " + joined(usual) + "; and, not run by default: " + joined(other));
+}
+}  // namespace
+
 int verify(const VerifyArgs& a) {
+  if (a.list) {
+    fmt::print("default:\n  {}\nnot run by default:\n  {}\n", joined(verification_names()), joined(other_verification_names()));
+    return 0;
+  }
+  require_known(a.names);
   const auto names = a.names.empty() ? verification_names() : a.names;
   int failed = 0;
   fmt::print("{:<32} {:>14} {:>14} {:>11} {:>9}  {:>7}  {}\n", "case", "measured", "expected", "error", "tolerance", "time", "");

@@ -14,6 +14,15 @@ std::vector<std::string> verification_names() {
           "latent-plateau", "heat-schemes"};
 }
 
+std::vector<std::string> other_verification_names() {
+  std::vector<std::string> names{"surface-band", "surface-band-settled", "oscillation-damping", "contact-angle-long",
+                                 "contact-angle-long-symmetric", "contact-angle-long-two-rows", "contact-angle-long-wall-normals",
+                                 "early-spreading-3d"};
+  for (const char* base : {"laplace", "oscillation", "oscillation-damping", "contact-angle", "contact-line-force"})
+    for (SurfaceForce f : {SurfaceForce::consistent, SurfaceForce::consistent_normal}) names.push_back(base + form_suffix(f));
+  return names;
+}
+
 namespace {
 // The cases that judge the surface force, for one closure of it (`f`); the cases of the other closures
 // carry its suffix (form_suffix): laplace-consistent, contact-angle-consistent-normal, ...

@@ -179,6 +179,8 @@ std::string reference_table(const std::string& name);
 
 // Every case by name, at the CI resolution, for `rime verify`.
 std::vector<std::string> verification_names();
+// The cases run_verification knows besides the default set: slower ones and the other surface-force closures.
+std::vector<std::string> other_verification_names();
 std::vector<Verification> run_verification(const std::string& name, double resolution_scale = 1.0,
                                            const std::string& data_dir = "data");
 
