@@ -44,6 +44,10 @@ inline CLI::Validator positive() {
 template <class T> CLI::Option* add_parameter_option(CLI::App* c, const std::string& option, T& value, const std::string& help) {
   return c->add_option(option, value, help)->check(parameter_check(option));
 }
+// The same for an option whose absence leaves the case's value (its default is no number of its own).
+template <class T> void add_override_option(CLI::App* c, const std::string& option, T& value, const std::string& help) {
+  add_parameter_option(c, option, value, help)->default_str("the case's");
+}
 
 inline void add_checkpoint_options(CLI::App* c, RunArgs& r) {
   c->add_option("--checkpoint-steps", r.checkpoint_steps, "write a checkpoint every N steps (0: off)")->check(CLI::Range(0L, 1000000000L));
@@ -61,22 +65,17 @@ inline void add_case_options(CLI::App* c, RunArgs& r) {
   c->add_option("--wall-viscosity", r.wall_viscosity,
                 "eq. 9 against the wall: symmetric (the studies' default, README) | approaching_only (the paper's switch)")
       ->check(CLI::IsMember({"approaching_only", "symmetric"}));
-  add_parameter_option(c, "--artificial-viscosity", r.artificial_viscosity,
-                       "alpha of eq. 9 (the paper's 0.1; its viscosity alpha h c / 8 goes with h)")
-      ->default_str("the case's");
-  add_parameter_option(c, "--artificial-viscosity-resolution", r.artificial_viscosity_resolution,
-                       "alpha is --artificial-viscosity's at this R/dx and goes with R/dx, holding alpha h c / 8 at every R/dx; 0: "
-                       "alpha at every R/dx, the paper's model (the presets hold it on finer lattices than R/dx = 20, Chen's 16: README)")
-      ->default_str("the case's");
-  add_parameter_option(c, "--particle-shifting", r.particle_shifting, "A of Lind's particle shifting (0: off, the paper's model)")
-      ->default_str("the case's");
-  add_parameter_option(c, "--particle-shifting-resolution", r.particle_shifting_resolution,
-                       "A is --particle-shifting's at this R/dx and goes with R/dx, holding its diffusivity A h |v| (README)")
-      ->default_str("the case's");
-  add_parameter_option(c, "--contact-angle-rows", r.contact_angle_rows,
-                       "liquid rows next to the wall whose normals take the contact angle: 1 (default) | 2 (holds angles above 90 deg "
-                       "at rest; README)")
-      ->default_str("the case's");
+  add_override_option(c, "--artificial-viscosity", r.artificial_viscosity,
+                      "alpha of eq. 9 (the paper's 0.1; its viscosity alpha h c / 8 goes with h)");
+  add_override_option(c, "--artificial-viscosity-resolution", r.artificial_viscosity_resolution,
+                      "alpha is --artificial-viscosity's at this R/dx and goes with R/dx, holding alpha h c / 8 at every R/dx; 0: "
+                      "alpha at every R/dx, the paper's model (the presets hold it on finer lattices than R/dx = 20, Chen's 16: README)");
+  add_override_option(c, "--particle-shifting", r.particle_shifting, "A of Lind's particle shifting (0: off, the paper's model)");
+  add_override_option(c, "--particle-shifting-resolution", r.particle_shifting_resolution,
+                      "A is --particle-shifting's at this R/dx and goes with R/dx, holding its diffusivity A h |v| (README)");
+  add_override_option(c, "--contact-angle-rows", r.contact_angle_rows,
+                      "liquid rows next to the wall whose normals take the contact angle: 1 (default) | 2 (holds angles above 90 deg "
+                      "at rest; README)");
 }
 
 inline void add_run_options(CLI::App* c, RunArgs& r) {

@@ -44,7 +44,7 @@ template <int D> struct SolverState {
   bool pairs_fresh = false;
   std::vector<Vec<D>> neighbour_reference;  // positions of the last candidate-list build
   AuxFields<D> aux;
-  Conductivity lambda;  // the cold sides only: the rest are functions of e
+  Conductivity lambda;  // a checkpoint keeps the cold sides only: the rest are functions of e
   Rates<D> rates;
   TimeStepBounds bounds;
   std::vector<Vec<D>> v_previous;    // Integrator::verlet: v and rho one step back (else empty)
@@ -58,8 +58,7 @@ public:
   Solver(SolverSetup<D> setup, const SolverState<D>& state);
   SolverState<D> state() const {
     return {t_, dt_, dt_heat_, heat_to_held_, heat_rate_to_held_, n_, next_reorder_, pairs_fresh_, search_.reference(), aux_, lambda_,
-            rates_,
-            bounds_, v_previous_, rho_previous_};
+            rates_, bounds_, v_previous_, rho_previous_};
   }
   Solver(const Solver&) = delete;             // holds a reference into its own setup
   Solver& operator=(const Solver&) = delete;

@@ -125,88 +125,83 @@ std::vector<std::string> names_of(const toml::table& root) {
   return names;
 }
 
-void apply_droplet(const toml::table& table, const std::string& path, DropletImpact& d) {
-  const toml::table* t = &table;
-  known_keys(path, *t, "droplet", {"radius", "speed", "temperature", "viscosity", "reynolds"});
-  if (t->contains("radius")) d.radius = number(path, *t, "droplet", "radius");
-  if (t->contains("speed")) d.speed = number(path, *t, "droplet", "speed");
-  if (t->contains("temperature")) d.droplet_temperature = number(path, *t, "droplet", "temperature");
-  if (t->contains("viscosity") && t->contains("reynolds"))
+void apply_droplet(const toml::table& t, const std::string& path, DropletImpact& d) {
+  known_keys(path, t, "droplet", {"radius", "speed", "temperature", "viscosity", "reynolds"});
+  if (t.contains("radius")) d.radius = number(path, t, "droplet", "radius");
+  if (t.contains("speed")) d.speed = number(path, t, "droplet", "speed");
+  if (t.contains("temperature")) d.droplet_temperature = number(path, t, "droplet", "temperature");
+  if (t.contains("viscosity") && t.contains("reynolds"))
     throw InputError(path + ": give droplet.viscosity or droplet.reynolds, not both");
-  if (t->contains("viscosity")) d.viscosity = number(path, *t, "droplet", "viscosity");
-  if (t->contains("reynolds")) {  // Re = rho v D / mu sets the viscosity
-    const double Re = number(path, *t, "droplet", "reynolds");
+  if (t.contains("viscosity")) d.viscosity = number(path, t, "droplet", "viscosity");
+  if (t.contains("reynolds")) {  // Re = rho v D / mu sets the viscosity
+    const double Re = number(path, t, "droplet", "reynolds");
     if (!(d.speed > 0.0)) throw InputError(path + ": droplet.reynolds needs droplet.speed > 0");
     d.viscosity = viscosity_for_reynolds(d, Re);
-    check_derived(path, *t, "droplet", "reynolds", d.viscosity);
+    check_derived(path, t, "droplet", "reynolds", d.viscosity);
   }
 }
 
-void apply_wall(const toml::table& table, const std::string& path, DropletImpact& d) {
-  const toml::table* t = &table;
-  known_keys(path, *t, "wall", {"material", "temperature", "model", "width", "layers"});
-  if (t->contains("width")) d.wall_width = number(path, *t, "wall", "width");
-  if (t->contains("layers")) d.wall_layers = whole(path, *t, "wall", "layers");
-  if (t->contains("material"))
-    d.wall_material = text(path, *t, "wall", "material", {"aluminium", "copper"}) == "copper" ? copper() : aluminium();
-  if (t->contains("temperature")) d.wall_temperature = number(path, *t, "wall", "temperature");
-  if (t->contains("model"))
+void apply_wall(const toml::table& t, const std::string& path, DropletImpact& d) {
+  known_keys(path, t, "wall", {"material", "temperature", "model", "width", "layers"});
+  if (t.contains("width")) d.wall_width = number(path, t, "wall", "width");
+  if (t.contains("layers")) d.wall_layers = whole(path, t, "wall", "layers");
+  if (t.contains("material"))
+    d.wall_material = text(path, t, "wall", "material", {"aluminium", "copper"}) == "copper" ? copper() : aluminium();
+  if (t.contains("temperature")) d.wall_temperature = number(path, t, "wall", "temperature");
+  if (t.contains("model"))
     d.wall_model =
-        text(path, *t, "wall", "model", {"isothermal", "conducting"}) == "conducting" ? WallModel::conducting : WallModel::isothermal;
+        text(path, t, "wall", "model", {"isothermal", "conducting"}) == "conducting" ? WallModel::conducting : WallModel::isothermal;
 }
 
-void apply_surface(const toml::table& table, const std::string& path, DropletImpact& d) {
-  const toml::table* t = &table;
-  known_keys(path, *t, "surface", {"sigma", "weber", "contact_angle", "contact_angle_rows", "wall_contact_normals"});
-  if (t->contains("sigma") && t->contains("weber")) throw InputError(path + ": give surface.sigma or surface.weber, not both");
-  if (t->contains("sigma")) d.sigma = number(path, *t, "surface", "sigma");
-  if (t->contains("weber")) {
-    d.sigma = sigma_for_weber(d, number(path, *t, "surface", "weber"));
-    check_derived(path, *t, "surface", "weber", d.sigma);
+void apply_surface(const toml::table& t, const std::string& path, DropletImpact& d) {
+  known_keys(path, t, "surface", {"sigma", "weber", "contact_angle", "contact_angle_rows", "wall_contact_normals"});
+  if (t.contains("sigma") && t.contains("weber")) throw InputError(path + ": give surface.sigma or surface.weber, not both");
+  if (t.contains("sigma")) d.sigma = number(path, t, "surface", "sigma");
+  if (t.contains("weber")) {
+    d.sigma = sigma_for_weber(d, number(path, t, "surface", "weber"));
+    check_derived(path, t, "surface", "weber", d.sigma);
   }
-  if (t->contains("contact_angle")) d.contact_angle_deg = number(path, *t, "surface", "contact_angle");
-  if (t->contains("contact_angle_rows")) d.contact_angle_rows = whole(path, *t, "surface", "contact_angle_rows");
-  if (t->contains("wall_contact_normals")) d.wall_contact_normals = boolean(path, *t, "surface", "wall_contact_normals");
+  if (t.contains("contact_angle")) d.contact_angle_deg = number(path, t, "surface", "contact_angle");
+  if (t.contains("contact_angle_rows")) d.contact_angle_rows = whole(path, t, "surface", "contact_angle_rows");
+  if (t.contains("wall_contact_normals")) d.wall_contact_normals = boolean(path, t, "surface", "wall_contact_normals");
 }
 
-void apply_ice(const toml::table& table, const std::string& path, DropletImpact& d) {
-  const toml::table* t = &table;
+void apply_ice(const toml::table& t, const std::string& path, DropletImpact& d) {
 // eq. 31-33
-  known_keys(path, *t, "ice", {"correction", "alpha0", "influence"});
-  if (t->contains("correction")) d.ice.enabled = boolean(path, *t, "ice", "correction");
-  if (t->contains("alpha0")) d.ice.alpha0 = number(path, *t, "ice", "alpha0");
-  if (t->contains("influence")) d.ice.X = number(path, *t, "ice", "influence");
+  known_keys(path, t, "ice", {"correction", "alpha0", "influence"});
+  if (t.contains("correction")) d.ice.enabled = boolean(path, t, "ice", "correction");
+  if (t.contains("alpha0")) d.ice.alpha0 = number(path, t, "ice", "alpha0");
+  if (t.contains("influence")) d.ice.X = number(path, t, "ice", "influence");
 }
 
-void apply_numerics(const toml::table& table, const std::string& path, DropletImpact& d) {
-  const toml::table* t = &table;
-  known_keys(path, *t, "numerics",
+void apply_numerics(const toml::table& t, const std::string& path, DropletImpact& d) {
+  known_keys(path, t, "numerics",
              {"resolution", "sound_speed", "gap", "artificial_stress", "particle_shifting", "surface_force", "density_diffusion",
               "wall_viscosity", "artificial_viscosity", "artificial_viscosity_resolution", "artificial_viscosity_held_coarser",
               "particle_shifting_resolution"});
-  if (t->contains("resolution")) d.cells = whole(path, *t, "numerics", "resolution");
-  if (t->contains("sound_speed")) d.sound_speed = number(path, *t, "numerics", "sound_speed");
-  if (t->contains("gap")) d.gap = number(path, *t, "numerics", "gap");
-  if (t->contains("artificial_stress")) d.artificial_stress = number(path, *t, "numerics", "artificial_stress");
-  if (t->contains("artificial_viscosity")) d.artificial_viscosity = number(path, *t, "numerics", "artificial_viscosity");
-  if (t->contains("artificial_viscosity_resolution")) {  // held at every R/dx unless the next key says otherwise
-    d.artificial_viscosity_cells = whole(path, *t, "numerics", "artificial_viscosity_resolution");
+  if (t.contains("resolution")) d.cells = whole(path, t, "numerics", "resolution");
+  if (t.contains("sound_speed")) d.sound_speed = number(path, t, "numerics", "sound_speed");
+  if (t.contains("gap")) d.gap = number(path, t, "numerics", "gap");
+  if (t.contains("artificial_stress")) d.artificial_stress = number(path, t, "numerics", "artificial_stress");
+  if (t.contains("artificial_viscosity")) d.artificial_viscosity = number(path, t, "numerics", "artificial_viscosity");
+  if (t.contains("artificial_viscosity_resolution")) {  // held at every R/dx unless the next key says otherwise
+    d.artificial_viscosity_cells = whole(path, t, "numerics", "artificial_viscosity_resolution");
     d.artificial_viscosity_held_coarser = true;
   }
-  if (t->contains("artificial_viscosity_held_coarser"))
-    d.artificial_viscosity_held_coarser = boolean(path, *t, "numerics", "artificial_viscosity_held_coarser");
-  if (t->contains("particle_shifting")) d.particle_shifting = number(path, *t, "numerics", "particle_shifting");
-  if (t->contains("particle_shifting_resolution")) d.particle_shifting_cells = whole(path, *t, "numerics", "particle_shifting_resolution");
-  if (t->contains("surface_force")) {
-    const auto form = text(path, *t, "numerics", "surface_force", {"shepard", "consistent", "consistent_normal"});
+  if (t.contains("artificial_viscosity_held_coarser"))
+    d.artificial_viscosity_held_coarser = boolean(path, t, "numerics", "artificial_viscosity_held_coarser");
+  if (t.contains("particle_shifting")) d.particle_shifting = number(path, t, "numerics", "particle_shifting");
+  if (t.contains("particle_shifting_resolution")) d.particle_shifting_cells = whole(path, t, "numerics", "particle_shifting_resolution");
+  if (t.contains("surface_force")) {
+    const auto form = text(path, t, "numerics", "surface_force", {"shepard", "consistent", "consistent_normal"});
     d.surface_force = form == "consistent" ? SurfaceForce::consistent
                     : form == "consistent_normal" ? SurfaceForce::consistent_normal : SurfaceForce::shepard;
   }
-  if (t->contains("density_diffusion"))
-    d.density_diffusion = text(path, *t, "numerics", "density_diffusion", {"molteni_colagrossi", "antuono"}) == "antuono"
+  if (t.contains("density_diffusion"))
+    d.density_diffusion = text(path, t, "numerics", "density_diffusion", {"molteni_colagrossi", "antuono"}) == "antuono"
                               ? DensityDiffusionForm::antuono : DensityDiffusionForm::molteni_colagrossi;
-  if (t->contains("wall_viscosity"))
-    d.wall_viscosity = wall_viscosity_named(text(path, *t, "numerics", "wall_viscosity", {"approaching_only", "symmetric"}));
+  if (t.contains("wall_viscosity"))
+    d.wall_viscosity = wall_viscosity_named(text(path, t, "numerics", "wall_viscosity", {"approaching_only", "symmetric"}));
 }
 
 // Each section's keys, in the order a later key may read an earlier one (weber and reynolds read the speed)

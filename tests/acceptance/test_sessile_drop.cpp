@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "../common/csv_rows.hpp"
 import rime;
 
 using namespace rime;
@@ -21,16 +22,10 @@ std::vector<Cap> caps() {
   std::ifstream in(std::string(RIME_DATA_DIR) + "/sessile_drop_2d.csv");
   REQUIRE(in.good());
   std::vector<Cap> out;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) { header = false; continue; }
+  for (const auto& row : csv_rows(in)) {
+    REQUIRE(row.size() == 5);
     std::vector<double> v;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
-    REQUIRE(v.size() == 5);
+    for (const auto& cell : row) v.push_back(std::stod(cell));
     out.push_back({1e-3 * v[0], v[1], 1e-3 * v[3], 1e-3 * v[4]});
   }
   return out;

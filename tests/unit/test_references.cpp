@@ -123,10 +123,7 @@ TEST_CASE("the contact-temperature reference matches the effusivity formula", "[
 // data/'s contact_temperature_rime.csv and stefan_front_rime.csv, and what `rime reference` prints,
 // row by row against the formulas above, to 0.6 units of each column's last printed decimal.
 TEST_CASE("the contact-temperature table follows the effusivity formula", "[thermal][reference]") {
-  const char* dir = std::getenv("RIME_DATA_DIR");
-  std::ifstream file(std::string(dir ? dir : "data") + "/contact_temperature_rime.csv");
-  REQUIRE(file.good());
-  const auto checked_in = csv_rows(file), printed = text_rows(reference_table("contact-temperature"));
+  const auto checked_in = rows("contact_temperature_rime.csv"), printed = text_rows(reference_table("contact-temperature"));
   for (const auto* table : {&checked_in, &printed}) {
     INFO((table == &checked_in ? "data/contact_temperature_rime.csv" : "`rime reference contact-temperature`"));
     CHECK(table->size() == 14);  // 2 metals x 2 water temperatures x 4 metal temperatures, less the two equal pairs
@@ -144,10 +141,7 @@ TEST_CASE("the contact-temperature table follows the effusivity formula", "[ther
 }
 
 TEST_CASE("the Stefan front table follows the Neumann solutions", "[thermal][reference]") {
-  const char* dir = std::getenv("RIME_DATA_DIR");
-  std::ifstream file(std::string(dir ? dir : "data") + "/stefan_front_rime.csv");
-  REQUIRE(file.good());
-  const auto checked_in = csv_rows(file), printed = text_rows(reference_table("stefan"));
+  const auto checked_in = rows("stefan_front_rime.csv"), printed = text_rows(reference_table("stefan"));
   for (const auto* table : {&checked_in, &printed}) {
     INFO((table == &checked_in ? "data/stefan_front_rime.csv" : "`rime reference stefan`"));
     CHECK(table->size() == 30);  // 5 wall temperatures x 2 liquid temperatures x 3 times
