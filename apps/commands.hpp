@@ -3,6 +3,7 @@
 #pragma once
 #include <csignal>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -16,6 +17,7 @@ struct VerifyArgs {
   bool list = false;               // list the cases instead of running them
   double scale = 1.0;              // resolution multiplier
   std::string data_dir = "data";
+  std::string model = "studies";   // the ModelProfile the surface cases take
 };
 int verify(const VerifyArgs&);
 
@@ -109,12 +111,15 @@ struct RunSummary {
   // the observers at each row of run.csv written by this process (a resumed run: from its resume on)
   std::vector<double> t, spreading, frozen_fraction;
   double flow_end = 0.0;            // s, the last flow-stage snapshot's time
+  double flow_until = 0.0, droplet_time = 0.0;  // s: the flow stage's limit (RunOptions) and R/U
+  double heat_from = std::numeric_limits<double>::quiet_NaN();  // s: when the heat stage began (NaN: it did not)
   std::vector<std::string> resolved_case;  // "name = value (source)", every parameter of the case as run
 };
 // A run's progress every 2 s of wall time: its progress line and the share of the run done, in [0, 1].
 using ProgressSink = std::function<void(const std::string& line, double done)>;
-// `stop`: polled after every step; non-zero ends the run with a checkpoint (the signal number). `progress`,
-// where given, takes the progress lines instead of the standard output (even for a quiet run).
+// `stop`: polled at every snapshot (each row of the flow stage, each heat step); non-zero ends the run with a
+// checkpoint (the signal number). `progress`, where given, takes the progress lines instead of the standard
+// output (even for a quiet run).
 RunSummary run_case(const RunArgs&, const std::string& stem, const volatile std::sig_atomic_t* stop = nullptr,
                     const ProgressSink* progress = nullptr);
 int run(const RunArgs&);

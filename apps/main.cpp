@@ -67,6 +67,9 @@ void add_subcommands(CLI::App& app, CommandLine& c) {
   v->add_flag("--list", c.verify.list, "list the cases, the default set and the others, and exit");
   v->add_option("--scale", c.verify.scale, "resolution multiplier")->check(CLI::Range(0.25, 16.0));
   v->add_option("--data", c.verify.data_dir, "reference data directory")->check(CLI::ExistingDirectory);
+  v->add_option("--model", c.verify.model, "the model profile of the surface cases (studies: each case's own numerics)")
+      ->check(CLI::IsMember({"studies", "paper", "settling"}))
+      ->capture_default_str();
 
   auto* ref = c.reference_command = app.add_subcommand("reference", "print a reference table computed by the library (the CSVs in data/)");
   ref->add_option("name", c.table, "stefan | contact-temperature")->required()->check(CLI::IsMember({"stefan", "contact-temperature"}));

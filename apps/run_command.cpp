@@ -61,6 +61,10 @@ RunOptions run_options(const RunArgs& a, const DropletImpact& d) {
   if (a.flow_until > 0.0) o.flow_until = a.flow_until;
   if (a.flow_times > 0.0) o.flow_until = a.flow_times * droplet_time(d);
   if (a.flow_only) { o.heat_stage = false; o.t_end = o.flow_until; }
+  // snapshots at the flow's row interval (write_output), not every step: the observers' surface energy
+  // (rime.observe outline_length) costs more than a flow step; and at each checkpoint step
+  o.every = a.every / 10.0;
+  o.every_steps = a.checkpoint_steps;
   return o;
 }
 
@@ -143,9 +147,10 @@ template <int D> void chart_milestones(const Snapshot<D>& s, bool last, const st
 
 // Freezing is slow after the flow stage: the field snapshots then grow further apart and the rows come
 // every ms.
+// In the flow stage the stepper yields a snapshot a row (run_options), each one a row.
 template <int D> void write_output(const Snapshot<D>& s, bool last, double every, RunWriter<D>& writer, LoopState& loop, RunSummary& r) {
   const double row_interval = s.stage == Stage::flow ? every / 10.0 : 1e-3;
-  const bool fields = s.t >= loop.next_fields || last, row = fields || s.t >= loop.next_row;
+  const bool fields = s.t >= loop.next_fields || last, row = fields || s.stage == Stage::flow || s.t >= loop.next_row;
   if (fields) {
     writer.write_fields(s);
     loop.next_fields = s.stage == Stage::flow ? s.t + every : s.t * 1.5 + every;
@@ -159,6 +164,7 @@ template <int D> void write_output(const Snapshot<D>& s, bool last, double every
     r.frozen_fraction.push_back(s.obs.frozen_fraction);
   }
   if (s.stage == Stage::flow) r.flow_end = s.t;
+  if (s.stepper) r.heat_from = s.stepper->heat_from;
 }
 
 // Where a run is: the share done (the flow stage to its end, then the heat stage to the frozen fraction
@@ -210,6 +216,8 @@ RunSummary run_case_in(const RunArgs& a, const ResolvedCase& resolved, const std
   auto [resume, writer, loop] = start_run(a, c, stem, checkpoint_path);
   writer->write_parameters(resolved.parameters);
   RunSummary r = summary_at_start(resolved, c, loop);
+  r.flow_until = o.flow_until;
+  r.droplet_time = droplet_time(d);
   const WallClock wall{loop.wall_before};
   Progress progress;
   double next_print = 0.0, next_checkpoint = a.checkpoint_seconds > 0.0 ? a.checkpoint_seconds : 1e300;
@@ -297,7 +305,7 @@ void print_performance(const RunSummary& r) {
   line("other (observers, checks)", std::max(0.0, r.wall_seconds - accounted));
 }
 
-// A signal handler may only set a flag of this type; the run loop polls it after every step.
+// A signal handler may only set a flag of this type; the run loop polls it at every snapshot.
 // It is the app's one global: nothing else is reachable from a handler.
 volatile std::sig_atomic_t received_signal = 0;
 extern "C" void on_stop_signal(int signal) { received_signal = signal; }
@@ -329,6 +337,9 @@ int run(const RunArgs& a) {
   fmt::print("  max lateral extent / R_d     {:.3f}\n", r.extent_max);
   const std::string icing = a.flow_only ? std::string("none (--flow-only)")
                            : std::isnan(r.icing_time) ? std::string("not reached") : fmt::format("{:.4f} s", r.icing_time);
+  if (!a.flow_only && !std::isnan(r.heat_from))
+    fmt::print("  flow stage                   {:.3f} ms ({:.1f} R/U), {}\n", 1e3 * r.heat_from, r.heat_from / r.droplet_time,
+               r.heat_from < r.flow_until ? "ended at rest" : "ended at its limit (--flow-until), not at rest");
   fmt::print("  icing time                   {}\n", icing);
   fmt::print("  frozen fraction at the end   {:.4f}\n", r.final_frozen);
   fmt::print("  steps                        {}\n", r.steps);

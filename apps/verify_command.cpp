@@ -34,13 +34,18 @@ int verify(const VerifyArgs& a) {
   }
   require_known(a.names);
   const auto names = a.names.empty() ? verification_names() : a.names;
+  if (a.model != "studies")
+    for (const auto& n : names)
+      if (!verification_takes_profile(n))
+        throw InputError("--model " + a.model + ": case '" + n + "' does not take a model profile; these do: " +
+                         joined(profile_verification_names()));
   int failed = 0;
   fmt::print("{:<32} {:>14} {:>14} {:>11} {:>9}  {:>7}  {}\n", "case", "measured", "expected", "error", "tolerance", "time", "");
   for (const auto& name : names) {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<Verification> results;
     try {
-      results = run_verification(name, a.scale, a.data_dir);
+      results = run_verification(name, a.scale, a.data_dir, *profile_named(a.model));
     } catch (const std::exception& e) {
       fmt::print("{:<32} error: {}\n", name, e.what());
       ++failed;

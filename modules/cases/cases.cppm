@@ -68,6 +68,9 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
 
 // How the paper's impact studies are run: to 99.9 % frozen, the heat stage from 4 R_d/U (about the
 // time of maximum spreading of a 3-D drop) or once the kinetic energy has fallen to 1 % of its peak.
+// With the settling profile, whose drop comes to rest, the heat stage starts once the kinetic energy
+// has stayed below 1 % of its peak for 2 R/U (a recoiling drop passes below it between its swings);
+// 60 R/U is only a limit, which the run summary reports where it was reached.
 // RunOptions::spreading_hold (start at maximum spreading) is off: a 2-D lamella's contact layer lifts
 // and lands again (R/dx = 8, 2 m/s: 4.56 at 4 R/U, 4.28 at 5, 5.81 at 9), and at R/dx = 20 the 1.4 m/s
 // lamella creeps on to 11 R/U.
@@ -77,6 +80,10 @@ inline RunOptions impact_run(const DropletImpact& d, double t_end = 30.0) {
   o.stop_frozen_fraction = 0.999;
   o.flow_until = 4.0 * droplet_time(d);
   o.settle_fraction = 0.01;
+  if (d.model == ModelProfile::settling) {
+    o.flow_until = 60.0 * droplet_time(d);
+    o.settle_hold = 2.0 * droplet_time(d);
+  }
   return o;
 }
 

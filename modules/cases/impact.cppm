@@ -17,18 +17,6 @@ export namespace rime {
 
 enum class WallModel { isothermal, conducting };
 
-// A named set of the numerics (`[numerics] model`, `--model`), applied before any key or option that
-// overrides one of its choices (rime.cases apply_profile; docs/model.md, "Model profiles"):
-//   studies:  the presets' own, which the paper's studies in docs/studies.md ran (the default);
-//   paper:    the paper's model as printed, with its documented failures: eq. 21's epsilon = 0.01, eq.
-//             18/24's wall colour, eq. 9 with its approaching-only switch at walls and alpha = 0.1 at
-//             every resolution, no particle shifting or artificial stress;
-//   settling: the colour-normal surface force with the band ramp 0.1 and particle shifting A = 0.5, with
-//             which Hu's 2 m/s drop comes to rest at R/dx = 20, single particles running out along the
-//             wall (docs/limitations.md has what it does not hold).
-enum class ModelProfile { studies, paper, settling };
-constexpr const char* profile_names[] = {"studies", "paper", "settling"};
-
 struct DropletImpact {
   double radius = 1.3e-3;           // R_d, m
   double speed = 2.0;               // impact speed, m/s
@@ -114,7 +102,8 @@ template <int D> double artificial_viscosity_of(const Case<D>& c) {
 
 constexpr double default_wall_width(int D) { return D == 3 ? 9.0 : 20.0; }
 
-// The choices of profile p on d; studies keeps d's.
+// The choices of profile p (rime.model) on d; studies keeps d's. The paper's eq. 18/21 choices are made
+// where the case is built (droplet_on_wall).
 inline void apply_profile(DropletImpact& d, ModelProfile p) {
   d.model = p;
   if (p == ModelProfile::paper) {
@@ -128,9 +117,10 @@ inline void apply_profile(DropletImpact& d, ModelProfile p) {
     d.wall_viscosity = WallViscosity::approaching_only;
     d.density_diffusion = DensityDiffusionForm::molteni_colagrossi;
   } else if (p == ModelProfile::settling) {
-    d.surface_force = SurfaceForce::consistent_normal;
-    d.band_ramp = 0.1;
-    d.particle_shifting = 0.5;
+    constexpr SettlingChoices s{};
+    d.surface_force = s.surface_force;
+    d.band_ramp = 0.0;
+    d.particle_shifting = s.particle_shifting;
   }
 }
 // The profile of that name; nullopt for another.

@@ -93,4 +93,44 @@ struct ModelOptions {
   bool pair_cache = true;
 };
 
+// A named set of the numerics (`[numerics] model`, `--model`, `rime verify --model`), applied before any key or
+// option that overrides one of its choices (docs/model.md, "Model profiles"):
+//   studies:  the presets' own, which the paper's studies in docs/studies.md ran (the default); on a bare
+//             ModelOptions (the verification cases) it changes nothing;
+//   paper:    the paper's model as printed, with its documented failures: eq. 21's epsilon = 0.01, eq.
+//             18/24's wall colour, eq. 9 with its approaching-only switch at walls and alpha = 0.1 at
+//             every resolution, no particle shifting or artificial stress;
+//   settling: the colour-normal surface force with particle shifting A = 0.5, chosen by the free drop's
+//             energy, its mode-2 swing and the impact's rest (docs/model.md; docs/limitations.md has what it
+//             does not hold).
+enum class ModelProfile { studies, paper, settling };
+constexpr const char* profile_names[] = {"studies", "paper", "settling"};
+
+// The settling profile's choices, read by both apply_profile (rime.cases has the impact's). Its band has
+// eq. 21's switch: with band_ramp = 0.1 a free drop gains 19 % of its energy in 47 ms and throws a particle.
+struct SettlingChoices {
+  SurfaceForce surface_force = SurfaceForce::consistent_normal;
+  double particle_shifting = 0.5;
+};
+
+// The choices of profile p on o; studies keeps o's.
+inline void apply_profile(ModelOptions& o, ModelProfile p) {
+  if (p == ModelProfile::paper) {
+    o.surface_force = SurfaceForce::shepard;
+    o.band_ramp = 0.0;
+    o.particle_shifting = 0.0;
+    o.artificial_stress = 0.0;
+    o.artificial_viscosity = 0.1;
+    o.wall_viscosity = WallViscosity::approaching_only;
+    o.density_diffusion = DensityDiffusionForm::molteni_colagrossi;
+    o.normal_threshold = 0.01;
+    o.wetting = WettingModel::paper;
+  } else if (p == ModelProfile::settling) {
+    constexpr SettlingChoices s{};
+    o.surface_force = s.surface_force;
+    o.band_ramp = 0.0;
+    o.particle_shifting = s.particle_shifting;
+  }
+}
+
 }  // namespace rime

@@ -92,11 +92,12 @@ Observables fill_snapshot(Snapshot<D>& snap, const Solver<D>& solver, StepperSta
   return snap.obs;
 }
 
-// The heat stage starts once the liquid has settled (kinetic energy at settle_fraction of its peak),
-// at flow_until, or once the spreading has stopped growing for spreading_hold.
+// The heat stage starts once the liquid has settled (kinetic energy at settle_fraction of its peak for
+// settle_hold), at flow_until, or once the spreading has stopped growing for spreading_hold.
 inline bool heat_stage_due(const StepperState& st, const RunOptions& o, double t, double kinetic_energy) {
   const bool spread_out = o.spreading_hold > 0.0 && t - st.spreading_grew_at >= o.spreading_hold;
-  return (t >= o.settle_after && kinetic_energy <= o.settle_fraction * st.ke_peak) || t >= o.flow_until || spread_out;
+  const bool settled = t >= o.settle_after && kinetic_energy <= o.settle_fraction * st.ke_peak && t - st.moving_at >= o.settle_hold;
+  return settled || t >= o.flow_until || spread_out;
 }
 
 template <int D> void step_stage(Solver<D>& solver, const StepperState& st, const RunOptions& o) {
@@ -108,6 +109,7 @@ template <int D> void step_stage(Solver<D>& solver, const StepperState& st, cons
 // The peaks and times the stepper follows from step to step.
 template <int D> void track(StepperState& st, const RunOptions& o, const Case<D>& c, double t, const Observables& obs) {
   st.ke_peak = std::max(st.ke_peak, obs.kinetic_energy);
+  if (obs.kinetic_energy > o.settle_fraction * st.ke_peak) st.moving_at = t;
   if (obs.spreading > st.spreading_peak + c.dx / std::max(c.reference.droplet_radius, c.dx)) {
     st.spreading_peak = obs.spreading;
     st.spreading_grew_at = t;
@@ -148,6 +150,7 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
   while (solver.time() < o.t_end && solver.steps() < o.max_steps) {
     if (st.stage == Stage::flow && heat_stage && heat_stage_due(st, o, solver.time(), obs.kinetic_energy)) {
       st.stage = Stage::heat;
+      st.heat_from = solver.time();
       if (any_wall) st.detached = detached_particles(solver);
     }
     step_stage(solver, st, o);

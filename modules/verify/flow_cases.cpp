@@ -36,7 +36,11 @@ std::vector<std::vector<double>> read_csv(const std::string& path) {
 }
 }  // namespace
 
-Verification verify_contact_angle(const ContactAngleParams& p) {
+namespace {
+// A cap on the wall without gravity, from the 90-degree cap of the drop's area, sampled 40 times: its
+// angle from cap height and base, its mechanical energy, and why it stopped where it blew up.
+struct SessileRun { std::vector<double> t, angle_deg, energy; std::string failure; };
+SessileRun run_sessile(const ContactAngleParams& p) {
   DropletImpact d;
   d.radius = p.radius; d.speed = 0.0; d.cells = p.cells; d.heat = false; d.contact_angle_deg = p.theta_deg;
   d.wall_width = 8.0; d.gap = 0.0; d.wall_viscosity = p.wall_viscosity; d.contact_angle_rows = p.contact_angle_rows;
@@ -45,41 +49,61 @@ Verification verify_contact_angle(const ContactAngleParams& p) {
   c.gravity = 0.0;
   c.model.wetting = p.wetting;
   c.model.surface_force = p.surface_force;
-  // the static angle does not depend on viscosity: a 20x more viscous liquid settles within the run
-  c.materials[0].mu = 20.0 * c.materials[0].mu;
+  apply_profile(c.model, p.model);
+  c.materials[0].mu = p.viscosity_factor * c.materials[0].mu;
   c.sound_speed = 1.5 * default_sound_speed(c);  // stiffer, so the contact line does not compress particles
-  // every angle starts from the same 90-degree cap of the drop's area: a half disc of radius sqrt(2) R
   c.bodies.front().shape = Ball<2>{Vec<2>::Zero(), std::sqrt(2.0) * p.radius, 0.0};
   RunOptions o;
   o.t_end = p.t_end;
   o.every = p.t_end / 40.0;
+  SessileRun r;
+  try {
+    for (const auto& s : simulate(c, o)) {
+      r.t.push_back(s.t);
+      r.angle_deg.push_back(2.0 * std::atan2(s.obs.height, s.obs.spreading * p.radius) * 180.0 / pi);
+      r.energy.push_back(s.obs.kinetic_energy + s.obs.surface_energy);
+    }
+  } catch (const InstabilityError& e) {
+    r.failure = std::string("; the run became unstable: ") + e.what();
+  }
+  return r;
+}
+std::string sessile_name(const std::string& base, const ContactAngleParams& p) {
+  const bool paper = p.wetting == WettingModel::paper, symmetric = p.wall_viscosity == WallViscosity::symmetric;
+  return base + (paper ? "-paper-" : "-") + fmt_num(p.theta_deg) + form_suffix(p.surface_force) + (symmetric ? "-symmetric" : "") +
+         (p.contact_angle_rows == 2 ? "-two-rows" : "") + (p.wall_contact_normals ? "-wall-normals" : "") + form_suffix(p.model);
+}
+std::string sessile_note(const ContactAngleParams& p) {
+  return "R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) + ", no gravity, from a 90-degree cap, " + fmt_num(p.t_end) +
+         " s, " + fmt_num(p.viscosity_factor) + " times water's viscosity" + (p.contact_angle_rows == 2 ? "; normals turned in two rows" : "") +
+         (p.wall_contact_normals ? "; the wall's normals at the edge take the angle too" : "");
+}
+}  // namespace
+
+Verification verify_contact_angle(const ContactAngleParams& p) {
+  const SessileRun r = run_sessile(p);
   double sum = 0.0;
   int n = 0;
-  std::string failure;
-  try {
-    for (const auto& s : simulate(c, o))
-      if (s.t >= 0.5 * p.t_end) {
-        const double a = s.obs.spreading * p.radius, H = s.obs.height;
-        sum += 2.0 * std::atan2(H, a) * 180.0 / pi;
-        ++n;
-      }
-  } catch (const InstabilityError& e) {
-    failure = std::string("; the run became unstable: ") + e.what();
-  }
-  const double measured = failure.empty() && n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k < r.t.size(); ++k)
+    if (r.t[k] >= 0.5 * p.t_end) { sum += r.angle_deg[k]; ++n; }
+  const double measured = r.failure.empty() && n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
   const bool paper = p.wetting == WettingModel::paper, symmetric = p.wall_viscosity == WallViscosity::symmetric;
-  const std::string rows = p.contact_angle_rows == 2 ? "-two-rows" : "", walls = p.wall_contact_normals ? "-wall-normals" : "";
-  return {std::string(paper ? "contact-angle-paper-" : "contact-angle-") + fmt_num(p.theta_deg) + form_suffix(p.surface_force) +
-              (symmetric ? "-symmetric" : "") + rows + walls,
-          "static contact angle from cap height and base, deg", measured,
-          p.theta_deg, std::abs(measured - p.theta_deg), 10.0,
-          "R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) +
-              ", no gravity, from a 90-degree cap, mean over the last half of " + fmt_num(p.t_end) + " s (error in degrees)" +
-              (rows.empty() ? "" : "; normals turned in two rows") +
-              (walls.empty() ? "" : "; the wall's normals at the edge take the angle too") +
+  return {sessile_name("contact-angle", p), "static contact angle from cap height and base, deg", measured, p.theta_deg,
+          std::abs(measured - p.theta_deg), 10.0,
+          sessile_note(p) + ", mean over the last half (error in degrees)" +
               (paper ? "; the paper's wetting rule: reported, not judged" : "") +
-              (symmetric ? "; the studies' symmetric wall viscosity (reported, not judged)" : "") + failure,
+              (symmetric ? "; the studies' symmetric wall viscosity (reported, not judged)" : "") + r.failure,
           !paper && !symmetric};
+}
+
+Verification verify_sessile_energy(const ContactAngleParams& p) {
+  const SessileRun r = run_sessile(p);
+  const double start = r.energy.empty() ? 0.0 : r.energy.front();
+  const double rise_before = largest_rise(r.t, r.energy, 0.1 * p.t_end) / std::abs(start);
+  const double rise = r.failure.empty() ? rise_before : std::numeric_limits<double>::quiet_NaN();
+  return {sessile_name("sessile-energy", p), "largest rise of kinetic + surface energy over its running minimum / |its start|", rise, 0.0,
+          rise, 0.005,
+          sessile_note(p) + ", from 0.1 of it on" + r.failure + (r.failure.empty() ? "" : " (the rise before it: " + fmt_num(rise_before) + ")")};
 }
 
 // Without surface tension every momentum term is antisymmetric in i, j: momentum is conserved to

@@ -91,6 +91,7 @@ Verification verify_laplace(const LaplaceParams& p) {
   Case<2> c = free_drop("laplace", p.radius, p.cells);
   c.model.surface_force = p.surface_force;
   c.model.density_diffusion = p.density_diffusion;
+  apply_profile(c.model, p.model);
   // The drop starts at zero pressure and rings: at R/dx = 40 about one period a capillary time, still
   // +-0.5 sigma/R after four. A plain mean over the last two thirds covers under three periods and
   // moved by several % with the sampling, so the level is fitted with its damped ringing (settled_level).
@@ -106,7 +107,7 @@ Verification verify_laplace(const LaplaceParams& p) {
   plain /= static_cast<double>(std::max<std::size_t>(inner.size(), 1));
   const double measured = settled_level(t, inner), expected = c.sigma / p.radius;
   return {"laplace-R" + std::to_string(p.radius * 1e3).substr(0, 3) + "mm" + form_suffix(p.surface_force) +
-              form_suffix(p.density_diffusion), "inside pressure - outside, Pa", measured, expected,
+              form_suffix(p.density_diffusion) + form_suffix(p.model), "inside pressure - outside, Pa", measured, expected,
           std::abs(measured - expected) / expected, 0.05,
           "R/dx = " + std::to_string(p.cells) + ", " + fmt_num(p.capillary_times) +
               " capillary times sqrt(rho R^3/sigma), level of the damped ringing over the last two thirds (plain mean " + fmt_num(plain) +
@@ -186,27 +187,36 @@ std::vector<Verification> verify_surface_band(const SurfaceBandParams& p) {
 
 namespace {
 // Ixx - Iyy of a drop started from the circle with the mode's velocity field v = eps omega (x, -y), so that
-// r(t) = R (1 + eps sin(omega t) cos 2 theta), sampled 200 times a period.
-struct Ringing { double period; std::vector<double> t, d; };
+// r(t) = R (1 + eps sin(omega t) cos 2 theta), and its mechanical energy (kinetic + surface), sampled 200
+// times a period.
+struct Ringing { double period; std::vector<double> t, d, energy; std::string failure; };
 Ringing ring_mode_2(const OscillationParams& p) {
   Case<2> c = free_drop("oscillation", p.radius, p.cells);
   c.model.surface_force = p.surface_force;
+  apply_profile(c.model, p.model);
   const double R = p.radius, rho = c.materials[0].rho;
   const double omega = std::sqrt(6.0 * c.sigma / (rho * R * R * R));
-  Ringing r{2.0 * pi / omega, {}, {}};
+  Ringing r{2.0 * pi / omega, {}, {}, {}, {}};
   const double A = p.eps * omega;
   c.bodies.front().velocity_field = [A](const Vec<2>& x) { return Vec<2>(A * x[0], -A * x[1]); };
   RunOptions o;
   o.t_end = p.periods * r.period;
   o.every = r.period / 200.0;
-  for (const auto& s : simulate(c, o)) {
-    double d = 0.0;
-    for (std::size_t i = 0; i < s.x.size(); ++i) d += s.x[i][0] * s.x[i][0] - s.x[i][1] * s.x[i][1];
-    r.t.push_back(s.t);
-    r.d.push_back(d);
+  try {
+    for (const auto& s : simulate(c, o)) {
+      double d = 0.0;
+      for (std::size_t i = 0; i < s.x.size(); ++i) d += s.x[i][0] * s.x[i][0] - s.x[i][1] * s.x[i][1];
+      r.t.push_back(s.t);
+      r.d.push_back(d);
+      r.energy.push_back(s.obs.kinetic_energy + s.obs.surface_energy);
+    }
+  } catch (const InstabilityError& e) {
+    r.failure = std::string("; the run became unstable: ") + e.what();
   }
   return r;
 }
+// The name of a drop case: its base, then the closure's and the profile's suffixes.
+std::string named(const std::string& base, const OscillationParams& p) { return base + form_suffix(p.surface_force) + form_suffix(p.model); }
 std::string describe(const OscillationParams& p) {
   return "R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) + ", eps = " + fmt_num(p.eps);
 }
@@ -220,7 +230,7 @@ Verification verify_oscillation(const OscillationParams& p) {
     if (r.t[k] > 0.1 * r.period && r.d[k - 1] * r.d[k] < 0.0)
       crossings.push_back(r.t[k - 1] + (r.t[k] - r.t[k - 1]) * r.d[k - 1] / (r.d[k - 1] - r.d[k]));
   const double measured = crossings.size() >= 2 ? 2.0 * (crossings[1] - crossings[0]) : 0.0;
-  return {"oscillation" + form_suffix(p.surface_force), "mode-2 period, s", measured, r.period,
+  return {named("oscillation", p), "mode-2 period, s", measured, r.period,
           std::abs(measured - r.period) / r.period, 0.05,
           describe(p) + ", " + std::to_string(crossings.size()) + " zero crossings of Ixx - Iyy"};
 }
@@ -232,10 +242,22 @@ Verification verify_oscillation_damping(const OscillationParams& p) {
     if (r.t[k] <= 0.5 * r.period) first = std::max(first, std::abs(r.d[k]));  // the first swing peaks at T/4
     if (r.t[k] >= (p.periods - 1.0) * r.period) last = std::max(last, std::abs(r.d[k]));
   }
-  const double ratio = first > 0.0 ? last / first : std::numeric_limits<double>::quiet_NaN();
-  return {"oscillation-damping" + form_suffix(p.surface_force), "largest |Ixx - Iyy| over the last period / the first swing's", ratio, 1.0,
+  const double ratio = first > 0.0 && r.failure.empty() ? last / first : std::numeric_limits<double>::quiet_NaN();
+  return {named("oscillation-damping", p), "largest |Ixx - Iyy| over the last period / the first swing's", ratio, 1.0,
           std::isfinite(ratio) ? std::max(0.0, ratio - 1.0) : ratio, 0.05,
-          describe(p) + ", " + fmt_num(p.periods) + " periods, water's viscosity: an unforced drop cannot gain amplitude"};
+          describe(p) + ", " + fmt_num(p.periods) + " periods, water's viscosity: an unforced drop cannot gain amplitude" + r.failure};
+}
+
+Verification verify_free_drop_energy(const OscillationParams& p) {
+  const Ringing r = ring_mode_2(p);
+  const double start = r.energy.empty() ? 0.0 : r.energy.front();
+  const double rise_before = largest_rise(r.t, r.energy, 0.0) / start;
+  const double rise = r.failure.empty() ? rise_before : std::numeric_limits<double>::quiet_NaN();
+  const double last = r.energy.empty() ? 0.0 : r.energy.back() / start;
+  return {named("drop-energy", p), "largest rise of kinetic + surface energy over its running minimum / its start", rise, 0.0, rise,
+          0.005, describe(p) + ", " + fmt_num(p.periods) + " periods (" + fmt_num(p.periods * r.period * 1e3) +
+                     " ms), water's viscosity; the energy ends at " + fmt_num(last) + " of its start" + r.failure +
+                     (r.failure.empty() ? "" : " (the rise before it: " + fmt_num(rise_before) + ")")};
 }
 
 }  // namespace rime

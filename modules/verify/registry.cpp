@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The verification cases by name, with resolutions that run in seconds (scale > 1 refines them).
 module;
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -15,39 +16,15 @@ std::vector<std::string> verification_names() {
 }
 
 std::vector<std::string> other_verification_names() {
-  std::vector<std::string> names{"surface-band", "surface-band-settled", "oscillation-damping", "contact-angle-long",
+  std::vector<std::string> names{"surface-band", "surface-band-settled", "oscillation-damping", "drop-energy", "sessile-energy", "contact-angle-long",
                                  "contact-angle-long-symmetric", "contact-angle-long-two-rows", "contact-angle-long-wall-normals",
                                  "early-spreading-3d"};
-  for (const char* base : {"laplace", "oscillation", "oscillation-damping", "contact-angle", "contact-line-force"})
+  for (const char* base : {"laplace", "oscillation", "oscillation-damping", "drop-energy", "contact-angle", "sessile-energy", "contact-line-force"})
     for (SurfaceForce f : {SurfaceForce::consistent, SurfaceForce::consistent_normal}) names.push_back(base + form_suffix(f));
   return names;
 }
 
 namespace {
-// The cases that judge the surface force, for one closure of it (`f`); the cases of the other closures
-// carry its suffix (form_suffix): laplace-consistent, contact-angle-consistent-normal, ...
-std::vector<Verification> surface_cases(const std::string& base, SurfaceForce f, const auto& cells) {
-  if (base == "laplace")
-    return {verify_laplace({.radius = 1e-3, .cells = cells(20), .surface_force = f}),
-            verify_laplace({.radius = 1.3e-3, .cells = cells(20), .surface_force = f})};
-  if (base == "oscillation") return {verify_oscillation({.cells = cells(30), .surface_force = f})};
-  if (base == "oscillation-damping") return {verify_oscillation_damping({.cells = cells(30), .periods = 3.0, .surface_force = f})};
-  if (base == "contact-angle") {
-    std::vector<Verification> v;
-    for (double theta : {60.0, 90.0, 120.0})
-      v.push_back(verify_contact_angle({.cells = cells(20), .theta_deg = theta, .surface_force = f}));
-    if (f == SurfaceForce::shepard)
-      v.push_back(verify_contact_angle({.cells = cells(20), .theta_deg = 90.0, .wetting = WettingModel::paper}));
-    return v;
-  }
-  // the film cases are set in spacings (their thickness in spacings is what they test): no scale
-  if (base == "contact-line-force") {
-    std::vector<Verification> v;
-    for (double theta : {60.0, 90.0, 120.0}) v.push_back(verify_contact_line_force({.theta_deg = theta, .surface_force = f}));
-    return v;
-  }
-  return {};
-}
 
 // The cells of a case at `scale` times its CI resolution.
 struct Cells {
@@ -55,8 +32,44 @@ struct Cells {
   int operator()(int n) const { return static_cast<int>(std::lround(n * scale)); }
 };
 
+// The cases that judge the surface force, for one closure of it (`f`) and one profile (`m`); the cases of
+// the other closures and profiles carry their suffixes (form_suffix): laplace-consistent,
+// contact-angle-consistent-normal, oscillation-damping-settling, ...
+std::vector<Verification> surface_cases(const std::string& base, SurfaceForce f, ModelProfile m, Cells cells) {
+  if (base == "laplace")
+    return {verify_laplace({.radius = 1e-3, .cells = cells(20), .surface_force = f, .model = m}),
+            verify_laplace({.radius = 1.3e-3, .cells = cells(20), .surface_force = f, .model = m})};
+  if (base == "oscillation") return {verify_oscillation({.cells = cells(30), .surface_force = f, .model = m})};
+  if (base == "oscillation-damping")
+    return {verify_oscillation_damping({.cells = cells(30), .periods = 3.0, .surface_force = f, .model = m})};
+  // 10.5 periods of 9.56 ms: the 100 ms
+  if (base == "drop-energy") return {verify_free_drop_energy({.cells = cells(20), .periods = 10.5, .surface_force = f, .model = m})};
+  if (base == "contact-angle") {
+    std::vector<Verification> v;
+    for (double theta : {60.0, 90.0, 120.0})
+      v.push_back(verify_contact_angle({.cells = cells(20), .theta_deg = theta, .surface_force = f, .model = m}));
+    if (f == SurfaceForce::shepard && m == ModelProfile::studies)
+      v.push_back(verify_contact_angle({.cells = cells(20), .theta_deg = 90.0, .wetting = WettingModel::paper}));
+    return v;
+  }
+  if (base == "sessile-energy") {
+    std::vector<Verification> v;
+    for (double theta : {30.0, 60.0, 90.0, 120.0, 150.0})
+      v.push_back(verify_sessile_energy(
+          {.cells = cells(20), .theta_deg = theta, .t_end = 100e-3, .surface_force = f, .model = m, .viscosity_factor = 1.0}));
+    return v;
+  }
+  // the film cases are set in spacings (their thickness in spacings is what they test): no scale
+  if (base == "contact-line-force" && m == ModelProfile::studies) {
+    std::vector<Verification> v;
+    for (double theta : {60.0, 90.0, 120.0}) v.push_back(verify_contact_line_force({.theta_deg = theta, .surface_force = f}));
+    return v;
+  }
+  return {};
+}
+
 // The fluid and surface cases; empty for another name.
-std::vector<Verification> fluid_verification(const std::string& name, Cells cells) {
+std::vector<Verification> fluid_verification(const std::string& name, Cells cells, ModelProfile m) {
   if (name == "hydrostatic") return verify_hydrostatic({.cells = cells(20)});
   if (name == "surface-band") return verify_surface_band({.cells = cells(20)});
   if (name == "surface-band-settled") {
@@ -67,7 +80,7 @@ std::vector<Verification> fluid_verification(const std::string& name, Cells cell
   for (SurfaceForce f : {SurfaceForce::consistent_normal, SurfaceForce::consistent, SurfaceForce::shepard}) {
     const std::string suffix = form_suffix(f);
     if (name.size() < suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
-    if (auto v = surface_cases(name.substr(0, name.size() - suffix.size()), f, cells); !v.empty()) return v;
+    if (auto v = surface_cases(name.substr(0, name.size() - suffix.size()), f, m, cells); !v.empty()) return v;
   }
   // the same drops run three times as long: the angle at 120 deg does not hold (README, Limitations);
   // -symmetric: with the wall viscosity of the paper's studies; -two-rows: with the normals turned in
@@ -80,11 +93,13 @@ std::vector<Verification> fluid_verification(const std::string& name, Cells cell
     for (double theta : {60.0, 90.0, 120.0}) {
       v.push_back(verify_contact_angle({.cells = cells(20), .theta_deg = theta, .t_end = 36e-3,
                                         .wall_viscosity = symmetric ? WallViscosity::symmetric : WallViscosity::approaching_only,
-                                        .contact_angle_rows = two_rows ? 2 : 1, .wall_contact_normals = walls}));
-      v.back().name =
-          "contact-angle-" + fmt_num(theta) + "-long" + (symmetric ? "-symmetric" : two_rows ? "-two-rows" : walls ? "-wall-normals" : "");
-      if (!symmetric && !two_rows && !walls) v.back().note += " (reported, not judged)";
-      v.back().judged = two_rows || walls;
+                                        .contact_angle_rows = two_rows ? 2 : 1, .wall_contact_normals = walls, .model = m}));
+      v.back().name = "contact-angle-" + fmt_num(theta) + "-long" + (symmetric ? "-symmetric" : two_rows ? "-two-rows" : walls ? "-wall-normals" : "") +
+                      form_suffix(m);
+      // a profile's long cases are judged: holding the angle is what a profile is chosen by
+      const bool judged = two_rows || walls || m != ModelProfile::studies;
+      if (!judged) v.back().note += " (reported, not judged)";
+      v.back().judged = judged;
     }
     return v;
   }
@@ -150,9 +165,26 @@ std::vector<Verification> thermal_verification(const std::string& name, Cells ce
 }
 }  // namespace
 
-std::vector<Verification> run_verification(const std::string& name, double scale, const std::string& data_dir) {
+std::vector<std::string> profile_verification_names() {
+  return {"laplace", "oscillation", "oscillation-damping", "drop-energy", "contact-angle", "sessile-energy", "contact-angle-long"};
+}
+
+bool verification_takes_profile(const std::string& name) {
+  const auto bases = profile_verification_names();
+  for (SurfaceForce f : {SurfaceForce::consistent_normal, SurfaceForce::consistent, SurfaceForce::shepard}) {
+    const std::string suffix = form_suffix(f);
+    if (!name.ends_with(suffix)) continue;
+    const std::string base = name.substr(0, name.size() - suffix.size());
+    if (std::find(bases.begin(), bases.end(), base) != bases.end()) return true;
+  }
+  return false;
+}
+
+std::vector<Verification> run_verification(const std::string& name, double scale, const std::string& data_dir, ModelProfile profile) {
   const Cells cells{scale};
-  if (auto v = fluid_verification(name, cells); !v.empty()) return v;
+  if (auto v = fluid_verification(name, cells, profile); !v.empty()) return v;
+  if (profile != ModelProfile::studies && !verification_takes_profile(name))
+    throw InputError("verification case '" + name + "' does not take a model profile");
   if (auto v = flow_verification(name, cells, data_dir); !v.empty()) return v;
   if (auto v = thermal_verification(name, cells); !v.empty()) return v;
   throw InputError("unknown verification case '" + name + "'");

@@ -2,7 +2,9 @@
 // rime.verify: the verification cases of the fluid and thermal models (2-D), each a function that
 // takes its parameters and returns what it measured against what theory or experiment expects.
 module;
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -54,6 +56,7 @@ std::vector<Verification> verify_hydrostatic(const HydrostaticParams& = {});
 struct LaplaceParams {
   double radius = 1e-3; int cells = 20; double capillary_times = 4.0; SurfaceForce surface_force = SurfaceForce::shepard;
   DensityDiffusionForm density_diffusion = DensityDiffusionForm::molteni_colagrossi;
+  ModelProfile model = ModelProfile::studies;  // applied after surface_force (rime.model apply_profile)
 };
 Verification verify_laplace(const LaplaceParams& = {});
 
@@ -72,12 +75,17 @@ double surface_roughness(const std::vector<Vec<2>>& x, const Vec<2>& centre, dou
 struct OscillationParams {
   double radius = 1e-3; int cells = 20; double eps = 0.05; double periods = 1.25;
   SurfaceForce surface_force = SurfaceForce::shepard;
+  ModelProfile model = ModelProfile::studies;  // applied after surface_force
 };
 Verification verify_oscillation(const OscillationParams& = {});
 // 3b. The same mode left to ring for `periods` (3 by the registry): an unforced drop cannot gain amplitude.
 // Measured: the largest |Ixx - Iyy| over the last period over the first swing's; it must not pass 1 by more
 // than the reading's 5 % (2-D viscous theory, 4 nu / R^2 with water's and the artificial viscosity, has it fall to about 0.8).
 Verification verify_oscillation_damping(const OscillationParams& = {});
+// 3c. The same drop's mechanical energy, kinetic + sigma x outline (rime.observe), over `periods`: an
+// unforced drop never gains energy. Measured: the largest rise of the energy over its running minimum, as
+// a fraction of the energy at the start (issue tolerance 0.5 %; the mode's own kinetic energy is 0.2 % of it).
+Verification verify_free_drop_energy(const OscillationParams& = {});
 
 // 4. A drop on the wall without gravity settles to the requested static contact angle.
 struct ContactAngleParams {
@@ -88,8 +96,15 @@ struct ContactAngleParams {
   WallViscosity wall_viscosity = WallViscosity::approaching_only;
   int contact_angle_rows = 1;  // DropletImpact's: the liquid rows whose normals take the angle
   bool wall_contact_normals = false;  // DropletImpact's: the wall particles at the edge carry the angle too
+  ModelProfile model = ModelProfile::studies;  // applied after the options above
+  double viscosity_factor = 20.0;  // times water's: the static angle does not depend on it, and the cap settles in the run
 };
 Verification verify_contact_angle(const ContactAngleParams& = {});
+// 4c. The same cap's mechanical energy, kinetic + surface (sigma (A_lg - cos theta A_sl), rime.observe): it
+// relaxes from the 90-degree start and never rises. Measured: the largest rise over its running minimum after
+// the first tenth of the run, as a fraction of the surface energy at the start, within 0.5 %. The registry runs it
+// with water's viscosity.
+Verification verify_sessile_energy(const ContactAngleParams& = {});
 
 // 4b. The wetting model on a lamella: the horizontal surface force on the half of a flat film at rest
 // against the spreading coefficient sigma (cos theta - 1), and a thin periodic film with velocity noise
@@ -190,8 +205,13 @@ std::string reference_table(const std::string& name);
 std::vector<std::string> verification_names();
 // The cases run_verification knows besides the default set: slower ones and the other surface-force closures.
 std::vector<std::string> other_verification_names();
+// The cases that take a model profile (run_verification), each also with a closure's suffix.
+std::vector<std::string> profile_verification_names();
+bool verification_takes_profile(const std::string& name);
+// The cases of profile_verification_names take `profile`'s numerics where it is not studies, their names
+// its suffix; another case with such a profile is an InputError.
 std::vector<Verification> run_verification(const std::string& name, double resolution_scale = 1.0,
-                                           const std::string& data_dir = "data");
+                                           const std::string& data_dir = "data", ModelProfile profile = ModelProfile::studies);
 
 }  // namespace rime
 
@@ -202,10 +222,24 @@ inline std::string fmt_num(double v) {
   s << v;
   return s.str();
 }
+// The largest rise of a record e(t) over its running minimum from t = from on; NaN where e is not finite
+// (a run that blew up).
+inline double largest_rise(const std::vector<double>& t, const std::vector<double>& e, double from) {
+  double lowest = std::numeric_limits<double>::infinity(), rise = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (!std::isfinite(e[k])) return std::numeric_limits<double>::quiet_NaN();
+    if (t[k] < from) continue;
+    lowest = std::min(lowest, e[k]);
+    rise = std::max(rise, e[k] - lowest);
+  }
+  return rise;
+}
 // A case's name gets this for a non-default surface force, so all closures can sit in one table.
 inline std::string form_suffix(SurfaceForce f) {
   return f == SurfaceForce::consistent ? "-consistent" : f == SurfaceForce::consistent_normal ? "-consistent-normal" : "";
 }
+// ... and this for a model profile other than studies: -paper, -settling.
+inline std::string form_suffix(ModelProfile p) { return p == ModelProfile::studies ? "" : std::string("-") + profile_names[static_cast<int>(p)]; }
 // ... and this for Antuono's delta-SPH.
 inline std::string form_suffix(DensityDiffusionForm f) { return f == DensityDiffusionForm::antuono ? "-antuono" : ""; }
 }  // namespace rime

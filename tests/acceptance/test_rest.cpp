@@ -57,7 +57,7 @@ TEST_CASE("a drop left to run after its impact never gains mechanical energy and
   CHECK(r.final_kinetic <= 0.01 * r.peak_kinetic);
 }
 
-// The settling profile (docs/model.md): the colour-normal closure, the band ramp and particle shifting.
+// The settling profile (docs/model.md): the colour-normal closure and particle shifting.
 TEST_CASE("with the settling profile a drop comes to rest", "[.][rest][acceptance]") {
   const double R = hu_case(2.0).radius;
   const AfterImpact r = flow_after_impact(2.0, 20, 30.0, [](DropletImpact& d) { apply_profile(d, ModelProfile::settling); });

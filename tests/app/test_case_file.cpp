@@ -85,9 +85,9 @@ TEST_CASE("a model profile is read from [numerics] and its keys override it", "[
   CHECK(printed.model.normal_threshold == 0.01);
   CHECK(printed.model.wetting == WettingModel::paper);
   CHECK(droplet_on_wall<2>(parse("")).model.wetting == WettingModel::contact_angle_normal);
-  const DropletImpact settling = parse("[numerics]\nparticle_shifting = 1.0\nmodel = \"settling\"\n");
+  const DropletImpact settling = parse("[numerics]\nparticle_shifting = 1.0\nband_ramp = 0.2\nmodel = \"settling\"\n");
   CHECK(settling.surface_force == SurfaceForce::consistent_normal);
-  CHECK(settling.band_ramp == 0.1);
+  CHECK(settling.band_ramp == 0.2);
   CHECK(settling.particle_shifting == 1.0);  // the key, though written before the profile
   CHECK(parse("").model == ModelProfile::studies);
   CHECK_THAT(error_of("[numerics]\nmodel = \"best\"\n"), ContainsSubstring("numerics.model"));

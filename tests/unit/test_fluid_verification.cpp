@@ -110,6 +110,29 @@ TEST_CASE("a free drop's mode-2 oscillation does not grow", "[.][fluid][oscillat
 TEST_CASE("along the colour normal a free drop's mode-2 oscillation does not grow", "[fluid][verification][surface]") {
   check_verification_rows(run_verification("oscillation-damping-consistent-normal"));
 }
+// The settling profile's drop (the colour normal with particle shifting): 1.017 (with its band ramp, 1.33).
+TEST_CASE("with the settling profile a free drop's mode-2 oscillation does not grow", "[fluid][verification][surface]") {
+  const auto rows = run_verification("oscillation-damping", 1.0, "data", ModelProfile::settling);
+  REQUIRE(rows.size() == 1);
+  CHECK(rows.front().name == "oscillation-damping-settling");
+  check_verification_rows(rows);
+}
+
+// An unforced drop never gains mechanical energy (kinetic + surface): over 100 ms (10.5 mode-2 periods,
+// R/dx = 20, water's viscosity) it may rise by at most 0.5 % of its start over its running minimum.
+// Hidden, 55 s a profile on 2 threads. Measured: the studies' numerics 2.4 %, the energy ending at 1.014 of
+// its start; the settling profile 0.62 %, ending at 0.983 (with its band ramp 19 %, a particle thrown at
+// 47 ms); `consistent_normal` alone 0.41 % until a particle leaves the drop at 99 ms.
+TEST_CASE("a free drop never gains mechanical energy over 100 ms", "[.][fluid][energy][!mayfail]") {
+  for (const ModelProfile m : {ModelProfile::studies, ModelProfile::settling})
+    check_verification_rows(run_verification("drop-energy", 1.0, "data", m));
+}
+// The same for caps on the wall at 30 / 60 / 90 / 120 / 150 deg, from the 90-degree cap, water's viscosity
+// (hidden, 4 min). Measured with the settling profile: every cap loses a particle, at 30 / 91 / 74 / 64 /
+// 36 ms.
+TEST_CASE("a drop on the wall never gains mechanical energy over 100 ms", "[.][fluid][energy][!mayfail]") {
+  check_verification_rows(run_verification("sessile-energy", 1.0, "data", ModelProfile::settling));
+}
 
 // The default wetting model (contact-angle normals); the paper's rule is reported alongside, not judged:
 // with it a resting drop lifts off the wall.

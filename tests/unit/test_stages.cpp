@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// When the heat stage starts: at flow_until, or once the spreading stalls (spreading_hold).
+// When the heat stage starts: at flow_until, once the liquid is at rest (settle_fraction for settle_hold),
+// or once the spreading stalls (spreading_hold).
 #include <catch2/catch_test_macros.hpp>
 #include <algorithm>
 #include <cmath>
@@ -30,6 +31,23 @@ TEST_CASE("the heat stage starts at flow_until, or earlier once the spreading st
   INFO("heat stage from " << early << " s");
   CHECK(early < 4.0 * R_over_U);
   CHECK(early > o.spreading_hold);
+}
+
+// A recoiling drop's kinetic energy passes below settle_fraction between its swings: the heat stage
+// waits until it has stayed there for settle_hold.
+TEST_CASE("the heat stage starts once the kinetic energy has stayed below settle_fraction for settle_hold", "[stages]") {
+  const double R_over_U = 1.3e-3 / 2.0;
+  RunOptions o = impact_run(hu_case(2.0, 6), 2e-2);
+  o.flow_until = 1.0;
+  o.settle_fraction = 0.5;  // passed within the first R/U, as the drop's fall turns into the lamella
+  const double at_once = heat_start(o);
+  o.settle_hold = 0.5 * R_over_U;
+  const double held = heat_start(o);
+  INFO("heat stage from " << at_once / R_over_U << " R/U without the hold, " << held / R_over_U << " R/U with it");
+  CHECK(at_once < 2.0 * R_over_U);
+  // the hold counts from the last step above the fraction, one step before at_once
+  CHECK(held >= at_once + o.settle_hold - 0.01 * R_over_U);
+  CHECK(held < at_once + o.settle_hold + 0.25 * R_over_U);
 }
 
 // The implicit heat stage takes steps of up to 10 ms; a run still ends at the time it was asked for.
