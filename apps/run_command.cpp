@@ -169,7 +169,8 @@ template <int D> void write_output(const Snapshot<D>& s, bool last, double every
 
 // Where a run is: the share done (the flow stage to its end, then the heat stage to the frozen fraction
 // the run stops at, each half of a run that has both) and each stage's ETA, from the wall time the stage
-// has taken so far. The heat stage's time is unknown until freezing is under way.
+// has taken so far. The heat stage's time is unknown until freezing is under way; a flow that ends at rest
+// gets the ETA of its limit as a bound.
 struct Progress {
   double heat_began = -1.0;  // wall time at the heat stage's first snapshot, s
   template <int D> double done(const Snapshot<D>& s, const RunOptions& o) const {
@@ -180,7 +181,9 @@ struct Progress {
   template <int D> std::string line(const Snapshot<D>& s, const RunOptions& o, const WallClock& wall) {
     std::string eta = "     - ";
     if (s.stage == Stage::flow && s.t > 0.0) {
-      eta = fmt::format("{:6.1f} s (flow)", wall() * std::max(0.0, o.flow_until - s.t) / s.t);
+      // a flow that waits for rest (settle_hold) ends by flow_until, but when is not known
+      const double to_limit = wall() * std::max(0.0, o.flow_until - s.t) / s.t;
+      eta = o.settle_hold > 0.0 ? fmt::format("<= {:.1f} s (flow, to rest)", to_limit) : fmt::format("{:6.1f} s (flow)", to_limit);
     } else if (s.stage == Stage::heat) {
       if (heat_began < 0.0) heat_began = wall();
       const double frozen = s.obs.frozen_fraction;

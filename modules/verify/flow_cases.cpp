@@ -75,7 +75,8 @@ std::string sessile_name(const std::string& base, const ContactAngleParams& p) {
 }
 std::string sessile_note(const ContactAngleParams& p) {
   return "R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) + ", no gravity, from a 90-degree cap, " + fmt_num(p.t_end) +
-         " s, " + fmt_num(p.viscosity_factor) + " times water's viscosity" + (p.contact_angle_rows == 2 ? "; normals turned in two rows" : "") +
+         " s, " + fmt_num(p.viscosity_factor) + " times water's viscosity" +
+         (p.contact_angle_rows == 2 ? "; normals turned in two rows" : "") +
          (p.wall_contact_normals ? "; the wall's normals at the edge take the angle too" : "");
 }
 }  // namespace
@@ -103,7 +104,8 @@ Verification verify_sessile_energy(const ContactAngleParams& p) {
   const double rise = r.failure.empty() ? rise_before : std::numeric_limits<double>::quiet_NaN();
   return {sessile_name("sessile-energy", p), "largest rise of kinetic + surface energy over its running minimum / |its start|", rise, 0.0,
           rise, 0.005,
-          sessile_note(p) + ", from 0.1 of it on" + r.failure + (r.failure.empty() ? "" : " (the rise before it: " + fmt_num(rise_before) + ")")};
+          sessile_note(p) + ", from 0.1 of it on" + r.failure +
+              (r.failure.empty() ? "" : " (the rise before it: " + fmt_num(rise_before) + ")")};
 }
 
 // Without surface tension every momentum term is antisymmetric in i, j: momentum is conserved to

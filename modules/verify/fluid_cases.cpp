@@ -216,7 +216,9 @@ Ringing ring_mode_2(const OscillationParams& p) {
   return r;
 }
 // The name of a drop case: its base, then the closure's and the profile's suffixes.
-std::string named(const std::string& base, const OscillationParams& p) { return base + form_suffix(p.surface_force) + form_suffix(p.model); }
+std::string named(const std::string& base, const OscillationParams& p) {
+  return base + form_suffix(p.surface_force) + form_suffix(p.model);
+}
 std::string describe(const OscillationParams& p) {
   return "R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) + ", eps = " + fmt_num(p.eps);
 }

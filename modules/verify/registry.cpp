@@ -16,10 +16,12 @@ std::vector<std::string> verification_names() {
 }
 
 std::vector<std::string> other_verification_names() {
-  std::vector<std::string> names{"surface-band", "surface-band-settled", "oscillation-damping", "drop-energy", "sessile-energy", "contact-angle-long",
+  std::vector<std::string> names{"surface-band", "surface-band-settled", "oscillation-damping", "drop-energy", "sessile-energy",
+                                 "contact-angle-long",
                                  "contact-angle-long-symmetric", "contact-angle-long-two-rows", "contact-angle-long-wall-normals",
                                  "early-spreading-3d"};
-  for (const char* base : {"laplace", "oscillation", "oscillation-damping", "drop-energy", "contact-angle", "sessile-energy", "contact-line-force"})
+  for (const char* base :
+       {"laplace", "oscillation", "oscillation-damping", "drop-energy", "contact-angle", "sessile-energy", "contact-line-force"})
     for (SurfaceForce f : {SurfaceForce::consistent, SurfaceForce::consistent_normal}) names.push_back(base + form_suffix(f));
   return names;
 }
@@ -94,8 +96,8 @@ std::vector<Verification> fluid_verification(const std::string& name, Cells cell
       v.push_back(verify_contact_angle({.cells = cells(20), .theta_deg = theta, .t_end = 36e-3,
                                         .wall_viscosity = symmetric ? WallViscosity::symmetric : WallViscosity::approaching_only,
                                         .contact_angle_rows = two_rows ? 2 : 1, .wall_contact_normals = walls, .model = m}));
-      v.back().name = "contact-angle-" + fmt_num(theta) + "-long" + (symmetric ? "-symmetric" : two_rows ? "-two-rows" : walls ? "-wall-normals" : "") +
-                      form_suffix(m);
+      const char* variant = symmetric ? "-symmetric" : two_rows ? "-two-rows" : walls ? "-wall-normals" : "";
+      v.back().name = "contact-angle-" + fmt_num(theta) + "-long" + variant + form_suffix(m);
       // a profile's long cases are judged: holding the angle is what a profile is chosen by
       const bool judged = two_rows || walls || m != ModelProfile::studies;
       if (!judged) v.back().note += " (reported, not judged)";

@@ -239,7 +239,9 @@ inline std::string form_suffix(SurfaceForce f) {
   return f == SurfaceForce::consistent ? "-consistent" : f == SurfaceForce::consistent_normal ? "-consistent-normal" : "";
 }
 // ... and this for a model profile other than studies: -paper, -settling.
-inline std::string form_suffix(ModelProfile p) { return p == ModelProfile::studies ? "" : std::string("-") + profile_names[static_cast<int>(p)]; }
+inline std::string form_suffix(ModelProfile p) {
+  return p == ModelProfile::studies ? "" : std::string("-") + profile_names[static_cast<int>(p)];
+}
 // ... and this for Antuono's delta-SPH.
 inline std::string form_suffix(DensityDiffusionForm f) { return f == DensityDiffusionForm::antuono ? "-antuono" : ""; }
 }  // namespace rime
