@@ -113,6 +113,8 @@ struct RunSummary {
   double flow_end = 0.0;            // s, the last flow-stage snapshot's time
   double flow_until = 0.0, droplet_time = 0.0;  // s: the flow stage's limit (RunOptions) and R/U
   double heat_from = std::numeric_limits<double>::quiet_NaN();  // s: when the heat stage began (NaN: it did not)
+  // the droplet's mass off the wall and the drop (splashed) in the heat stage, a fraction (NaN: no heat stage)
+  double detached_fraction = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::string> resolved_case;  // "name = value (source)", every parameter of the case as run
 };
 // A run's progress every 2 s of wall time: its progress line and the share of the run done, in [0, 1].

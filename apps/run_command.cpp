@@ -165,6 +165,7 @@ template <int D> void write_output(const Snapshot<D>& s, bool last, double every
   }
   if (s.stage == Stage::flow) r.flow_end = s.t;
   if (s.stepper) r.heat_from = s.stepper->heat_from;
+  if (s.stage == Stage::heat) r.detached_fraction = s.obs.detached_fraction;  // fixed when the heat stage starts
 }
 
 // Where a run is: the share done (the flow stage to its end, then the heat stage to the frozen fraction
@@ -232,9 +233,9 @@ RunSummary run_case_in(const RunArgs& a, const ResolvedCase& resolved, const std
                  s.step, s.t, writer->h5_path());
       continue;  // the generator throws next
     }
-    record(s, d.cells, r);
     const bool last = s.obs.frozen_fraction >= o.stop_frozen_fraction || s.t >= o.t_end;
-    {
+    if (s.scheduled) {  // the others come at checkpoint steps only: the output is the same with or without them
+      record(s, d.cells, r);
       const Stopwatch watch(r.output_seconds);
       chart_milestones(s, last, a.out + "/" + stem, c.dx, loop);
       write_output(s, last, a.every, *writer, loop, r);
@@ -343,6 +344,8 @@ int run(const RunArgs& a) {
   if (!a.flow_only && !std::isnan(r.heat_from))
     fmt::print("  flow stage                   {:.3f} ms ({:.1f} R/U), {}\n", 1e3 * r.heat_from, r.heat_from / r.droplet_time,
                r.heat_from < r.flow_until ? "ended at rest" : "ended at its limit (--flow-until), not at rest");
+  if (!std::isnan(r.detached_fraction))
+    fmt::print("  detached in the heat stage   {:.3g} % of the droplet's mass\n", 100.0 * r.detached_fraction);
   fmt::print("  icing time                   {}\n", icing);
   fmt::print("  frozen fraction at the end   {:.4f}\n", r.final_frozen);
   fmt::print("  steps                        {}\n", r.steps);

@@ -77,8 +77,9 @@ void write_gnuplot_script(const std::string& out, const std::string& xlabel, con
 }
 }  // namespace
 
-// A failed case's row keeps its counts; its results are NaN. The last four columns are the case's
-// dimensionless numbers (rime::impact_numbers: We, Re, Oh and the Stefan number, SI, D = 2 R_d).
+// A failed case's row keeps its counts; its results are NaN. Then come the case's dimensionless numbers
+// (rime::impact_numbers: We, Re, Oh and the Stefan number, SI, D = 2 R_d), when its heat stage began and
+// the mass splashed off by then.
 void write_table(const std::string& table, const SweepArgs& a, const Variable& v, const SweepRuns& runs) {
   int cells = a.base.resolution;  // as run: a case file may set it
   for (std::size_t k = 0; k < v.size(); ++k)
@@ -88,9 +89,10 @@ void write_table(const std::string& table, const SweepArgs& a, const Variable& v
       << "; R/dx = " << cells << "; units: velocity m/s, wall_temperature C, weber 1, radius m, contact_angle degrees, "
       << "droplet_temperature C, wall_material a name of data/wall_materials.csv, beta_max 1, icing_time s, wall_seconds s, "
       << "sound_speed m/s, beta_max_connected 1; We = rho U^2 D/sigma, Re = rho U D/mu, Oh = mu/sqrt(rho sigma D), "
-      << "Ste = c_ice (T_melt - T_wall)/L, with D = 2 R_d\n"
+      << "Ste = c_ice (T_melt - T_wall)/L, with D = 2 R_d; heat_from s, when the heat stage began; detached_fraction 1, "
+      << "the droplet's mass splashed off the drop and the wall in the heat stage\n"
       << v.name << ",beta_max,extent_max,icing_time,final_frozen_fraction,steps,particles,wall_seconds,sound_speed,beta_max_connected,"
-      << "We,Re,Oh,Ste\n";
+      << "We,Re,Oh,Ste,heat_from,detached_fraction\n";
   for (std::size_t k = 0; k < v.size(); ++k) {
     const RunSummary& s = runs.results[k];
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -100,7 +102,8 @@ void write_table(const std::string& table, const SweepArgs& a, const Variable& v
     csv << ',' << (ok ? s.beta_max : nan) << ',' << (ok ? s.extent_max : nan) << ',' << (ok ? s.icing_time : nan) << ','
         << (ok ? s.final_frozen : nan) << ',' << s.steps << ',' << s.particles << ',' << s.wall_seconds << ',' << s.sound_speed << ','
         << (ok ? s.beta_max_connected : nan) << ',' << (ok ? s.weber : nan) << ',' << (ok ? s.reynolds : nan) << ','
-        << (ok ? s.ohnesorge : nan) << ',' << (ok ? s.stefan : nan) << '\n';
+        << (ok ? s.ohnesorge : nan) << ',' << (ok ? s.stefan : nan) << ',' << (ok ? s.heat_from : nan) << ','
+        << (ok ? s.detached_fraction : nan) << '\n';
   }
   csv.flush();
 }

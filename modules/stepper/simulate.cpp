@@ -117,9 +117,8 @@ template <int D> void track(StepperState& st, const RunOptions& o, const Case<D>
   if (std::isnan(st.icing_time) && obs.frozen_fraction >= o.icing_threshold) st.icing_time = t;
 }
 
-inline bool output_due(const StepperState& st, const RunOptions& o, double t, long step, bool stop) {
-  return o.every <= 0.0 || t >= st.next_output - 1e-12 * o.t_end || (o.every_steps > 0 && step % o.every_steps == 0) || stop ||
-         t >= o.t_end;
+inline bool scheduled_output(const StepperState& st, const RunOptions& o, double t, bool stop) {
+  return o.every <= 0.0 || t >= st.next_output - 1e-12 * o.t_end || stop || t >= o.t_end;
 }
 
 template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::type_identity_t<std::optional<Checkpoint<D>>> resume) {
@@ -165,13 +164,16 @@ template <int D> Generator<Snapshot<D>> simulate(Case<D> c, RunOptions o, std::t
       solver.undo_step();
       fill_snapshot(snap, solver, st, c, any_wall, observed());
       snap.failure = failure;
+      snap.scheduled = true;
       co_yield snap;
       throw InstabilityError(failure);
     }
     obs = observed();
     track(st, o, c, solver.time(), obs);
     const bool stop = obs.frozen_fraction >= o.stop_frozen_fraction;
-    if (output_due(st, o, solver.time(), solver.steps(), stop)) {
+    const bool scheduled = scheduled_output(st, o, solver.time(), stop);
+    if (scheduled || (o.every_steps > 0 && solver.steps() % o.every_steps == 0)) {
+      snap.scheduled = scheduled;
       while (st.next_output <= solver.time()) st.next_output += o.every > 0.0 ? o.every : o.t_end;
       fill_snapshot(snap, solver, st, c, any_wall, obs);
       co_yield snap;

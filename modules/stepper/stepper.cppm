@@ -78,6 +78,9 @@ template <int D> struct Snapshot {
   std::span<const Kind> kind;
   std::span<const std::uint32_t> id;  // each particle's set-up index (the solver reorders particles by cell)
   Observables obs;
+  // true where the snapshot is due by RunOptions::every (or every step, every = 0), the first and the last;
+  // false where it comes only by every_steps, the same at any output interval
+  bool scheduled = true;
   const Solver<D>* solver = nullptr;
   const StepperState* stepper = nullptr;
   // Non-empty on the last snapshot of a run that became unstable: the cause; the fields are then the

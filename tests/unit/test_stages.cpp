@@ -50,6 +50,25 @@ TEST_CASE("the heat stage starts once the kinetic energy has stayed below settle
   CHECK(held < at_once + o.settle_hold + 0.25 * R_over_U);
 }
 
+// A snapshot that comes only by every_steps (the app's checkpoint steps) is not scheduled, so output read
+// from the scheduled ones is the same with or without them.
+TEST_CASE("snapshots by every_steps are told apart from those of the output interval", "[stages]") {
+  const DropletImpact d = hu_case(2.0, 4);
+  RunOptions o = impact_run(d, 1e-4);
+  o.every = 2e-5;
+  std::vector<double> plain, mixed;
+  for (const auto& s : simulate(droplet_on_wall<2>(d), o)) plain.push_back(s.t);
+  o.every_steps = 7;
+  int extra = 0;
+  for (const auto& s : simulate(droplet_on_wall<2>(d), o)) {
+    if (s.scheduled) mixed.push_back(s.t);
+    else { CHECK(s.step % 7 == 0); ++extra; }
+  }
+  CHECK(extra > 0);
+  CHECK(plain.size() == 6);  // t = 0, the five multiples of every, the last on t_end
+  CHECK(mixed == plain);
+}
+
 // The implicit heat stage takes steps of up to 10 ms; a run still ends at the time it was asked for.
 TEST_CASE("a run whose heat stage reaches t_end ends at t_end", "[stages]") {
   const DropletImpact d = hu_case(2.0, 6);
