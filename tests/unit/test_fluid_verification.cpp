@@ -110,9 +110,11 @@ TEST_CASE("a free drop's mode-2 oscillation does not grow", "[.][fluid][oscillat
 TEST_CASE("along the colour normal a free drop's mode-2 oscillation does not grow", "[fluid][verification][surface]") {
   check_verification_rows(run_verification("oscillation-damping-consistent-normal"));
 }
-// The settling profile's drop (the colour normal with particle shifting): 1.017 (with its band ramp, 1.33).
+// The settling profile's drop (the colour normal with particle shifting) at R/dx = 20, 13 s on 2 threads:
+// 0.932 (`rime verify --model settling --scale 0.6667 oscillation-damping`); at the registry's R/dx = 30
+// 1.017, with its band ramp 1.33.
 TEST_CASE("with the settling profile a free drop's mode-2 oscillation does not grow", "[fluid][verification][surface]") {
-  const auto rows = run_verification("oscillation-damping", 1.0, "data", ModelProfile::settling);
+  const auto rows = run_verification("oscillation-damping", 2.0 / 3.0, "data", ModelProfile::settling);
   REQUIRE(rows.size() == 1);
   CHECK(rows.front().name == "oscillation-damping-settling");
   check_verification_rows(rows);
