@@ -52,6 +52,7 @@ SessileRun run_sessile(const ContactAngleParams& p) {
   apply_profile(c.model, p.model);
   c.materials[0].mu = p.viscosity_factor * c.materials[0].mu;
   c.sound_speed = 1.5 * default_sound_speed(c);  // stiffer, so the contact line does not compress particles
+  // every angle starts from the same 90-degree cap of the drop's area: a half disc of radius sqrt(2) R
   c.bodies.front().shape = Ball<2>{Vec<2>::Zero(), std::sqrt(2.0) * p.radius, 0.0};
   RunOptions o;
   o.t_end = p.t_end;
@@ -100,12 +101,8 @@ Verification verify_contact_angle(const ContactAngleParams& p) {
 Verification verify_sessile_energy(const ContactAngleParams& p) {
   const SessileRun r = run_sessile(p);
   const double start = r.energy.empty() ? 0.0 : r.energy.front();
-  const double rise_before = largest_rise(r.t, r.energy, 0.1 * p.t_end) / std::abs(start);
-  const double rise = r.failure.empty() ? rise_before : std::numeric_limits<double>::quiet_NaN();
-  return {sessile_name("sessile-energy", p), "largest rise of kinetic + surface energy over its running minimum / |its start|", rise, 0.0,
-          rise, 0.005,
-          sessile_note(p) + ", from 0.1 of it on" + r.failure +
-              (r.failure.empty() ? "" : " (the rise before it: " + fmt_num(rise_before) + ")")};
+  const double rise = largest_rise(r.t, r.energy, 0.1 * p.t_end) / std::abs(start);
+  return energy_rise_row(sessile_name("sessile-energy", p), rise, r.failure, sessile_note(p) + ", from 0.1 of it on");
 }
 
 // Without surface tension every momentum term is antisymmetric in i, j: momentum is conserved to

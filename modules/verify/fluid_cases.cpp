@@ -231,10 +231,12 @@ Verification verify_oscillation(const OscillationParams& p) {
   for (std::size_t k = 1; k < r.t.size(); ++k)
     if (r.t[k] > 0.1 * r.period && r.d[k - 1] * r.d[k] < 0.0)
       crossings.push_back(r.t[k - 1] + (r.t[k] - r.t[k - 1]) * r.d[k - 1] / (r.d[k - 1] - r.d[k]));
-  const double measured = crossings.size() >= 2 ? 2.0 * (crossings[1] - crossings[0]) : 0.0;
+  // a run that blew up is not judged by the crossings it had before
+  const double measured = crossings.size() >= 2 && r.failure.empty() ? 2.0 * (crossings[1] - crossings[0])
+                                                                      : std::numeric_limits<double>::quiet_NaN();
   return {named("oscillation", p), "mode-2 period, s", measured, r.period,
           std::abs(measured - r.period) / r.period, 0.05,
-          describe(p) + ", " + std::to_string(crossings.size()) + " zero crossings of Ixx - Iyy"};
+          describe(p) + ", " + std::to_string(crossings.size()) + " zero crossings of Ixx - Iyy" + r.failure};
 }
 
 Verification verify_oscillation_damping(const OscillationParams& p) {
@@ -253,13 +255,11 @@ Verification verify_oscillation_damping(const OscillationParams& p) {
 Verification verify_free_drop_energy(const OscillationParams& p) {
   const Ringing r = ring_mode_2(p);
   const double start = r.energy.empty() ? 0.0 : r.energy.front();
-  const double rise_before = largest_rise(r.t, r.energy, 0.0) / start;
-  const double rise = r.failure.empty() ? rise_before : std::numeric_limits<double>::quiet_NaN();
+  const double rise = largest_rise(r.t, r.energy, 0.0) / start;
   const double last = r.energy.empty() ? 0.0 : r.energy.back() / start;
-  return {named("drop-energy", p), "largest rise of kinetic + surface energy over its running minimum / its start", rise, 0.0, rise,
-          0.005, describe(p) + ", " + fmt_num(p.periods) + " periods (" + fmt_num(p.periods * r.period * 1e3) +
-                     " ms), water's viscosity; the energy ends at " + fmt_num(last) + " of its start" + r.failure +
-                     (r.failure.empty() ? "" : " (the rise before it: " + fmt_num(rise_before) + ")")};
+  return energy_rise_row(named("drop-energy", p), rise, r.failure,
+                         describe(p) + ", " + fmt_num(p.periods) + " periods (" + fmt_num(p.periods * r.period * 1e3) +
+                             " ms), water's viscosity; the energy ends at " + fmt_num(last) + " of its start");
 }
 
 }  // namespace rime

@@ -234,6 +234,13 @@ inline double largest_rise(const std::vector<double>& t, const std::vector<doubl
   }
   return rise;
 }
+// An energy case's row: the largest rise of kinetic + surface energy over its running minimum, as a
+// fraction of the start, within 0.5 %; a run that blew up is not judged (NaN), its rise until then noted.
+inline Verification energy_rise_row(const std::string& name, double rise, const std::string& failure, const std::string& note) {
+  const double judged = failure.empty() ? rise : std::numeric_limits<double>::quiet_NaN();
+  return {name, "largest rise of kinetic + surface energy over its running minimum / |its start|", judged, 0.0, judged, 0.005,
+          note + failure + (failure.empty() ? "" : " (the rise before it: " + fmt_num(rise) + ")")};
+}
 // A case's name gets this for a non-default surface force, so all closures can sit in one table.
 inline std::string form_suffix(SurfaceForce f) {
   return f == SurfaceForce::consistent ? "-consistent" : f == SurfaceForce::consistent_normal ? "-consistent-normal" : "";
