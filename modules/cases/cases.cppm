@@ -38,7 +38,10 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   c.model.heat = d.heat;
   c.materials = {liquid_of(d), wall_material_of(d)};
   c.sound_speed = d.sound_speed;  // 0: twice the default rule, set below once the bodies are in
-  const int layers = d.wall_layers > 0 ? d.wall_layers : wall_layers(Gaussian<D>{c.model.h_over_dx * c.dx}.support(), c.dx);
+  const int support_layers = wall_layers(Gaussian<D>{c.model.h_over_dx * c.dx}.support(), c.dx);
+  const int layers = d.wall_layers > 0           ? d.wall_layers
+                     : d.wall_thickness > 0.0 ? std::max(support_layers, static_cast<int>(std::lround(d.wall_thickness / c.dx)))
+                                              : support_layers;
   Body<D> drop{Ball<D>{up<D>() * (d.radius + d.gap * c.dx), d.radius}, Kind::fluid, 0, up<D>() * -d.speed, d.droplet_temperature};
   const double wall_width = (d.wall_width > 0.0 ? d.wall_width : default_wall_width(D)) * d.radius;
   Body<D> wall{wall_slab<D>(wall_width, 0.0, layers, c.dx), Kind::wall, 1, Vec<D>::Zero(), d.wall_temperature,
@@ -107,12 +110,13 @@ inline DropletImpact hu_case(double speed, int cells = 20) {
 }
 
 // Chen et al. (2018) as in the paper: R = 1 mm at 20 C, 2.1 m/s, theta = 60 deg, aluminium at -20 C;
-// wall 2e-2 m x 3.125e-4 m with the paper's particle size 6.25e-5 m read as the spacing (R/dx = 16, 5 layers).
+// wall 2e-2 m x 3.125e-4 m with the paper's particle size 6.25e-5 m read as the spacing (R/dx = 16, 5 layers);
+// on another lattice the wall keeps its thickness (R/dx = 20: 6 layers, 3.0e-4 m), not its 5 layers.
 inline DropletImpact chen_case() {
   DropletImpact d;
   d.radius = 1e-3; d.speed = 2.1; d.contact_angle_deg = 60.0; d.cells = 16;
   set_wall_material(d, "aluminium"); d.wall_temperature = -20.0;
-  d.wall_width = 20.0; d.wall_layers = 5;
+  d.wall_width = 20.0; d.wall_thickness = 3.125e-4;
   d.ice.enabled = true;
   d.wall_viscosity = WallViscosity::symmetric;  // as hu_case: the bottom layer lies on the wall
   d.artificial_viscosity_cells = 16;  // as hu_case, at the paper's spacing: finer lattices resolve its liquid

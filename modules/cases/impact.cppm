@@ -54,7 +54,10 @@ struct DropletImpact {
   // in R_d; 0: default_wall_width(D), 20 in 2-D (its lamellae spread past 6 R_d at 2 m/s), 9 in 3-D
   // (the correlations' largest D_max/D_0 at 2 m/s is 4.05, and a wider slab costs particles as width^2)
   double wall_width = 0.0;
-  int wall_layers = 0;              // 0: enough for a full kernel support
+  int wall_layers = 0;              // 0: from wall_thickness, else enough for a full kernel support
+  // m; with wall_layers 0, the layers nearest this thickness at the case's spacing, and never fewer than a
+  // full kernel support: a paper's wall keeps its thickness on every lattice. 0: the kernel support's layers
+  double wall_thickness = 0.0;
   double gap = 1.0;                 // initial gap between droplet and wall, in dx (0: touching)
   double artificial_stress = 0.0;   // epsilon of Monaghan's artificial stress (ModelOptions), 0: the paper's model
   double particle_shifting = 0.0;   // A of ParticleShifting (ModelOptions), 0: the paper's model
@@ -195,6 +198,7 @@ inline std::vector<CaseParameter> case_parameters(const DropletImpact& d) {
           {"wall.model", named(d.wall_model == WallModel::conducting, "conducting", "isothermal")},
           {"wall.width", text_of(d.wall_width)},
           {"wall.layers", text_of(static_cast<double>(d.wall_layers))},
+          {"wall.thickness", text_of(d.wall_thickness)},
           {"surface.sigma", text_of(d.sigma)},
           {"surface.contact_angle", text_of(d.contact_angle_deg)},
           {"surface.contact_angle_rows", text_of(static_cast<double>(d.contact_angle_rows))},

@@ -158,9 +158,12 @@ void apply_droplet(const toml::table& t, const std::string& path, DropletImpact&
 }
 
 void apply_wall(const toml::table& t, const std::string& path, DropletImpact& d) {
-  known_keys(path, t, "wall", {"material", "density", "heat_capacity", "conductivity", "temperature", "model", "width", "layers"});
+  known_keys(path, t, "wall", {"material", "density", "heat_capacity", "conductivity", "temperature", "model", "width", "layers", "thickness"});
   if (t.contains("width")) d.wall_width = number(path, t, "wall", "width");
-  if (t.contains("layers")) d.wall_layers = whole(path, t, "wall", "layers");
+  if (t.contains("layers") && t.contains("thickness")) throw InputError(path + ": give wall.layers or wall.thickness, not both");
+  // either replaces the other, as a preset may have set it
+  if (t.contains("layers")) { d.wall_layers = whole(path, t, "wall", "layers"); d.wall_thickness = 0.0; }
+  if (t.contains("thickness")) { d.wall_thickness = number(path, t, "wall", "thickness"); d.wall_layers = 0; }
   if (t.contains("material")) {
     std::set<std::string> names;
     for (const auto& m : wall_materials) names.emplace(m.name);

@@ -240,8 +240,7 @@ TEST_CASE("copper wall: icing time falls as the wall gets colder", "[acceptance]
 namespace {
 Outcome chen_at(int cells) {
   DropletImpact d = chen_case();
-  d.cells = cells;
-  if (cells != 16) d.wall_layers = 0;  // the paper's 5 layers are its particle size's
+  d.cells = cells;  // the wall keeps the paper's thickness (chen_case)
   return run(d);
 }
 const Outcome& chen() { static const Outcome r = chen_at(16); return r; }  // the paper's sizes (chen_case)
@@ -273,8 +272,8 @@ TEST_CASE("Chen et al.: in the bottom layer freezing runs from the edge to the m
 }
 
 // The same at other resolutions, hidden (30 s): measured inner / outer medians 0.134 / 0.101 s at
-// R/dx = 8, 0.0577 / 0.0456 at 12, 0.0270 / 0.0263 at 20 (alpha 0.125 there, chen_case's held viscosity;
-// with alpha 0.1 0.0274 / 0.0245).
+// R/dx = 8, 0.0577 / 0.0456 at 12, 0.0277 / 0.0258 at 20 (alpha 0.125 there, chen_case's held viscosity,
+// and the wall's 3.125e-4 m in 6 layers).
 TEST_CASE("Chen et al.: freezing from the edge at every resolution", "[.][acceptance][paper][resolution]") {
   for (int cells : {8, 12, 20}) {
     const Outcome r = chen_at(cells);

@@ -138,6 +138,18 @@ TEST_CASE("the dimensionless alternatives set sigma and mu", "[case-file]") {
   CHECK(std::abs(water().rho * 4.0 * 2.6e-3 / d.sigma - 144.4) < 1e-9 * 144.4);
 }
 
+// A wall's thickness in metres replaces the layers a preset gave, and layers replace a preset's thickness
+// (Chen's preset gives its wall as 3.125e-4 m).
+TEST_CASE("wall.thickness and wall.layers each replace the other", "[case-file]") {
+  DropletImpact layered = chen_case();
+  apply_case_text("[wall]\nlayers = 6\n", "case.toml", layered);
+  CHECK(layered.wall_layers == 6);
+  CHECK(layered.wall_thickness == 0.0);
+  const DropletImpact metres = parse("[wall]\nthickness = 4e-4\n");
+  CHECK(metres.wall_thickness == 4e-4);
+  CHECK(metres.wall_layers == 0);
+}
+
 TEST_CASE("case-file mistakes name the file, line, key, value and range", "[case-file][input]") {
   CHECK_THAT(error_of("[droplet]\nradius = -1\n"), ContainsSubstring("case.toml:2:10") && ContainsSubstring("droplet.radius") &&
                                                        ContainsSubstring("out of range"));
@@ -149,6 +161,8 @@ TEST_CASE("case-file mistakes name the file, line, key, value and range", "[case
   CHECK_THAT(error_of("[numerics]\nresolution = 10.5\n"), ContainsSubstring("whole number"));
   CHECK_THAT(error_of("[numerics]\nartificial_stress = 1.0\n"), ContainsSubstring("numerics.artificial_stress = 1.000000 is out of range"));
   CHECK_THAT(error_of("[surface]\nsigma = 0.07\nweber = 100\n"), ContainsSubstring("not both"));
+  CHECK_THAT(error_of("[wall]\nlayers = 6\nthickness = 3e-4\n"), ContainsSubstring("not both"));
+  CHECK_THAT(error_of("[wall]\nthickness = -1e-4\n"), ContainsSubstring("wall.thickness"));
   CHECK_THAT(error_of("[ice]\ncorrection = 1\n"), ContainsSubstring("ice.correction must be true or false"));
   CHECK_THAT(error_of("[surface]\nwall_contact_normals = 1\n"), ContainsSubstring("surface.wall_contact_normals must be true or false"));
   CHECK_THAT(error_of("[ice]\ninfluence = 1.5\n"), ContainsSubstring("ice.influence"));

@@ -2,6 +2,8 @@
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_floating_point.hpp>
 #include <cmath>
+#include <utility>
+#include <variant>
 import rime;
 
 using namespace rime;
@@ -61,6 +63,21 @@ TEST_CASE("a wall slab is deep enough for a full kernel support", "[geometry]") 
   CHECK_THAT(lowest, WithinRel(-(layers - 0.5) * dx, 1e-9));
   const auto slab3 = sample(wall_slab<3>(10 * dx, 0.0, layers, dx), dx);
   CHECK(slab3.size() == static_cast<std::size_t>(100 * layers));
+}
+
+// A wall given by its thickness keeps it on every lattice, to the nearest layer, and never has fewer layers
+// than a kernel support: Chen's 3.125e-4 m wall is 5 layers at the paper's R/dx = 16, 6 at 20, 13 at 40, and
+// the support's 4 at 8 (2.5 layers thick there).
+TEST_CASE("a wall given by its thickness keeps it on every lattice", "[geometry]") {
+  for (const auto& [cells, expected] : {std::pair{8, 4}, std::pair{16, 5}, std::pair{20, 6}, std::pair{40, 13}}) {
+    DropletImpact d = chen_case();
+    d.cells = cells;
+    const Case<2> c = droplet_on_wall<2>(d);
+    const double depth = -std::get<Box<2>>(c.bodies[1].shape).lo[1];
+    INFO("R/dx = " << cells << ": wall " << depth << " m deep");
+    CHECK(std::lround(depth / c.dx) == expected);
+    if (cells > 8) CHECK(std::abs(depth - d.wall_thickness) <= 0.5 * c.dx + 1e-12);
+  }
 }
 
 TEST_CASE("bad geometry input names the problem", "[geometry][input]") {
