@@ -158,7 +158,8 @@ void apply_droplet(const toml::table& t, const std::string& path, DropletImpact&
 }
 
 void apply_wall(const toml::table& t, const std::string& path, DropletImpact& d) {
-  known_keys(path, t, "wall", {"material", "density", "heat_capacity", "conductivity", "temperature", "model", "width", "layers", "thickness"});
+  known_keys(path, t, "wall",
+             {"material", "density", "heat_capacity", "conductivity", "temperature", "model", "width", "layers", "thickness"});
   if (t.contains("width")) d.wall_width = number(path, t, "wall", "width");
   if (t.contains("layers") && t.contains("thickness")) throw InputError(path + ": give wall.layers or wall.thickness, not both");
   // either replaces the other, as a preset may have set it
