@@ -18,6 +18,14 @@ import rime.stepper;
 
 export namespace rime {
 
+// The wall's layers: wall_layers where given, else those nearest wall_thickness, never fewer than a kernel
+// support's (support_layers).
+inline int wall_layers_of(const DropletImpact& d, int support_layers, double dx) {
+  if (d.wall_layers > 0) return d.wall_layers;
+  if (d.wall_thickness > 0.0) return std::max(support_layers, static_cast<int>(std::lround(d.wall_thickness / dx)));
+  return support_layers;
+}
+
 // A droplet of radius R_d one spacing above a wall slab whose top face is z = 0, moving down at `speed`.
 template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   for (const auto& p : parameter_ranges)
@@ -38,10 +46,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   c.model.heat = d.heat;
   c.materials = {liquid_of(d), wall_material_of(d)};
   c.sound_speed = d.sound_speed;  // 0: twice the default rule, set below once the bodies are in
-  const int support_layers = wall_layers(Gaussian<D>{c.model.h_over_dx * c.dx}.support(), c.dx);
-  const int layers = d.wall_layers > 0           ? d.wall_layers
-                     : d.wall_thickness > 0.0 ? std::max(support_layers, static_cast<int>(std::lround(d.wall_thickness / c.dx)))
-                                              : support_layers;
+  const int layers = wall_layers_of(d, wall_layers(Gaussian<D>{c.model.h_over_dx * c.dx}.support(), c.dx), c.dx);
   Body<D> drop{Ball<D>{up<D>() * (d.radius + d.gap * c.dx), d.radius}, Kind::fluid, 0, up<D>() * -d.speed, d.droplet_temperature};
   const double wall_width = (d.wall_width > 0.0 ? d.wall_width : default_wall_width(D)) * d.radius;
   Body<D> wall{wall_slab<D>(wall_width, 0.0, layers, c.dx), Kind::wall, 1, Vec<D>::Zero(), d.wall_temperature,
