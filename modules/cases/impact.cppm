@@ -98,11 +98,9 @@ constexpr double artificial_viscosity_alpha(const DropletImpact& d) {
   return held_at(d.artificial_viscosity, d.cells, d.artificial_viscosity_cells, d.artificial_viscosity_held_coarser);
 }
 constexpr double particle_shifting_A(const DropletImpact& d) { return held_at(d.particle_shifting, d.cells, d.particle_shifting_cells); }
-// eq. 9's term as a kinematic viscosity, alpha h c / 8 (m^2/s): what a resolution study holds or halves;
-// c as run (the default rule where the case leaves it 0)
+// eq. 9's term as a kinematic viscosity, alpha h c / 8 (m^2/s), c as run: what a resolution study holds or halves
 template <int D> double artificial_viscosity_of(const Case<D>& c) {
-  const double sound_speed = c.sound_speed > 0.0 ? c.sound_speed : default_sound_speed(c);
-  return c.model.artificial_viscosity * c.model.h_over_dx * c.dx * sound_speed / 8.0;
+  return c.model.artificial_viscosity * c.model.h_over_dx * c.dx * sound_speed_of(c) / 8.0;
 }
 
 constexpr double default_wall_width(int D) { return D == 3 ? 9.0 : 20.0; }

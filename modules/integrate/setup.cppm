@@ -25,7 +25,7 @@ template <int D> SolverSetup<D> make_setup(const Case<D>& c) {
   s.period = c.period;
   s.origin = c.origin;
   const double h = c.model.h_over_dx * c.dx;
-  s.constants = {h, c.dx, c.sound_speed > 0.0 ? c.sound_speed : default_sound_speed(c), liquid.rho, liquid.mu,
+  s.constants = {h, c.dx, sound_speed_of(c), liquid.rho, liquid.mu,
                  c.sigma, up<D>() * -c.gravity};
   const double V0 = std::pow(c.dx, D);
   for (const auto& b : c.bodies) {

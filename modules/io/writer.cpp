@@ -105,7 +105,7 @@ template <int D> void write_case(hid_t file, const Case<D>& c) {
   attribute(g, "sigma", c.sigma, "N/m");
   attribute(g, "contact_angle", c.contact_angle_deg, "deg");
   attribute(g, "gravity", c.gravity, "m/s^2");
-  attribute(g, "sound_speed", c.sound_speed > 0.0 ? c.sound_speed : default_sound_speed(c), "m/s");
+  attribute(g, "sound_speed", sound_speed_of(c), "m/s");
   attribute(g, "droplet_radius", c.reference.droplet_radius, "m");
   attribute(g, "impact_speed", c.reference.impact_speed, "m/s");
   attribute(g, "artificial_viscosity", c.model.artificial_viscosity, "1");

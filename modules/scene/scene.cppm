@@ -90,6 +90,9 @@ template <int D> double default_sound_speed(const Case<D>& c) {
   return std::max(10.0 * u, 2.0 * shortest_capillary_wave_speed(c.sigma, rho, c.dx));
 }
 
+// The sound speed a run takes: the case's, or the default rule's where the case leaves it 0.
+template <int D> double sound_speed_of(const Case<D>& c) { return c.sound_speed > 0.0 ? c.sound_speed : default_sound_speed(c); }
+
 template <int D> void validate(const Case<D>& c) {
   require(c.dx > 0.0 && std::isfinite(c.dx), "dx", c.dx, "> 0 m");
   require(c.sigma >= 0.0 && std::isfinite(c.sigma), "sigma", c.sigma, ">= 0 N/m");
