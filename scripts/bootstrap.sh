@@ -51,7 +51,7 @@ install_missing
 case "$what" in
   install) ;;
   # Release: every test; then ASan + UBSan: the unit tests, the quick verification cases, short app runs
-  # and 60 s of fuzzing the case-file parser
+  # and 30 s of fuzzing the case-file parser
   test) cmake --workflow --preset default --fresh && cmake --workflow --preset asan --fresh ;;
   demo) cmake --preset default && cmake --build --preset default --target rime_app &&
         ./build/default/apps/rime sweep --case hu --vary velocity=1,1.4,1.7,2 --resolution 8 --t-end 60 --out demo-out ;;

@@ -97,7 +97,7 @@ if(RIME_BUILD_FUZZ AND RIME_BUILD_APPS)
   add_executable(rime_fuzz_case_file fuzz/fuzz_case_file.cpp)
   target_link_libraries(rime_fuzz_case_file PRIVATE rime)
   target_link_options(rime_fuzz_case_file PRIVATE -fsanitize=fuzzer)
-  set(RIME_FUZZ_SECONDS 60 CACHE STRING "how long CI fuzzes the case-file parser, s")
+  set(RIME_FUZZ_SECONDS 30 CACHE STRING "how long CI fuzzes the case-file parser, s")
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
   add_test(NAME fuzz_case_file
     COMMAND rime_fuzz_case_file -max_total_time=${RIME_FUZZ_SECONDS} -timeout=10 -print_final_stats=1

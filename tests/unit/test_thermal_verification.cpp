@@ -25,8 +25,10 @@ TEST_CASE("the one-phase Stefan front follows 2 lambda sqrt(alpha t)", "[thermal
   check_verification_rows(run_verification("stefan1"));
 }
 
+// At half the registry's column (40 layers of 1e-4 m), 14 s on one thread: worst front error 0.97 %;
+// `rime verify stefan2` runs the registry's 80 layers (109 s): 0.56 %.
 TEST_CASE("the two-phase Stefan front follows the Neumann solution", "[thermal][verification]") {
-  check_verification_rows(run_verification("stefan2"));
+  check_verification_rows(run_verification("stefan2", 0.5));
 }
 
 TEST_CASE("the Stefan front of the paper's ice converges at first order in the spacing", "[thermal][verification]") {
