@@ -252,6 +252,27 @@ Verification verify_oscillation_damping(const OscillationParams& p) {
           describe(p) + ", " + fmt_num(p.periods) + " periods, water's viscosity: an unforced drop cannot gain amplitude" + r.failure};
 }
 
+// A viscous drop's swing falls: the largest |Ixx - Iyy| over the last period, over the first swing's, at
+// most exp(-4 nu (periods - 1) T / R^2) of water's nu alone (the amplitude's decay rate 2 n (n - 1) nu / R^2
+// of a 2-D mode n, by Lamb's dissipation of the irrotational mode), from the first swing's peak to the start
+// of the last period: the smallest decay a drop with water's viscosity and any other dissipation can have.
+Verification verify_oscillation_decay(const OscillationParams& p) {
+  const Ringing r = ring_mode_2(p);
+  double first = 0.0, last = 0.0;
+  for (std::size_t k = 0; k < r.t.size(); ++k) {
+    if (r.t[k] <= 0.5 * r.period) first = std::max(first, std::abs(r.d[k]));
+    if (r.t[k] >= (p.periods - 1.0) * r.period) last = std::max(last, std::abs(r.d[k]));
+  }
+  const Material w = water();
+  const double nu = w.mu / w.rho, elapsed = (p.periods - 1.25) * r.period;
+  const double bound = std::exp(-4.0 * nu * elapsed / (p.radius * p.radius));
+  const double ratio = first > 0.0 && r.failure.empty() ? last / first : std::numeric_limits<double>::quiet_NaN();
+  return {named("oscillation-decay", p), "largest |Ixx - Iyy| over the last period / the first swing's", ratio, bound,
+          std::isfinite(ratio) ? std::max(0.0, ratio - bound) : ratio, 0.05,
+          describe(p) + ", " + fmt_num(p.periods) + " periods: water's viscosity alone lets the swing keep at most " +
+              fmt_num(bound) + " of itself; error: the excess over that, in the first swing's units" + r.failure};
+}
+
 Verification verify_free_drop_energy(const OscillationParams& p) {
   const Ringing r = ring_mode_2(p);
   const double start = r.energy.empty() ? 0.0 : r.energy.front();

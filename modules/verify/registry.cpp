@@ -16,12 +16,13 @@ std::vector<std::string> verification_names() {
 }
 
 std::vector<std::string> other_verification_names() {
-  std::vector<std::string> names{"surface-band", "surface-band-settled", "oscillation-damping", "drop-energy", "sessile-energy",
+  std::vector<std::string> names{"surface-band", "surface-band-settled", "oscillation-damping", "oscillation-decay", "drop-energy", "sessile-energy",
                                  "contact-angle-long",
                                  "contact-angle-long-symmetric", "contact-angle-long-two-rows", "contact-angle-long-wall-normals",
                                  "early-spreading-3d"};
   for (const char* base :
-       {"laplace", "oscillation", "oscillation-damping", "drop-energy", "contact-angle", "sessile-energy", "contact-line-force"})
+       {"laplace", "oscillation", "oscillation-damping", "oscillation-decay", "drop-energy", "contact-angle", "sessile-energy",
+        "contact-line-force"})
     for (SurfaceForce f : {SurfaceForce::consistent, SurfaceForce::consistent_normal}) names.push_back(base + form_suffix(f));
   return names;
 }
@@ -44,6 +45,8 @@ std::vector<Verification> surface_cases(const std::string& base, SurfaceForce f,
   if (base == "oscillation") return {verify_oscillation({.cells = cells(30), .surface_force = f, .model = m})};
   if (base == "oscillation-damping")
     return {verify_oscillation_damping({.cells = cells(30), .periods = 3.0, .surface_force = f, .model = m})};
+  if (base == "oscillation-decay")
+    return {verify_oscillation_decay({.cells = cells(20), .periods = 8.0, .surface_force = f, .model = m})};
   // 10.5 periods of 9.56 ms: the 100 ms
   if (base == "drop-energy") return {verify_free_drop_energy({.cells = cells(20), .periods = 10.5, .surface_force = f, .model = m})};
   if (base == "contact-angle") {
@@ -168,7 +171,8 @@ std::vector<Verification> thermal_verification(const std::string& name, Cells ce
 }  // namespace
 
 std::vector<std::string> profile_verification_names() {
-  return {"laplace", "oscillation", "oscillation-damping", "drop-energy", "contact-angle", "sessile-energy", "contact-angle-long"};
+  return {"laplace", "oscillation", "oscillation-damping", "oscillation-decay", "drop-energy", "contact-angle", "sessile-energy",
+          "contact-angle-long"};
 }
 
 bool verification_takes_profile(const std::string& name) {

@@ -120,6 +120,14 @@ TEST_CASE("with the settling profile a free drop's mode-2 oscillation does not g
   check_verification_rows(rows);
 }
 
+// The settling profile's drop against the decay water's viscosity alone gives it (R/dx = 20, 8 periods,
+// hidden: 33 s on 2 threads). Known to fail: the swing keeps 1.04 of itself over the last period, where
+// exp(-4 nu t / R^2) allows 0.77; it keeps 0.94-1.23 through every period, so the numerics feed the mode
+// as fast as the viscosity drains it.
+TEST_CASE("with the settling profile a free drop's swing decays at least as water's viscosity makes it", "[.][fluid][oscillation-decay][!mayfail]") {
+  check_verification_rows(run_verification("oscillation-decay", 1.0, "data", ModelProfile::settling));
+}
+
 // An unforced drop never gains mechanical energy (kinetic + surface): over 100 ms (10.5 mode-2 periods,
 // R/dx = 20, water's viscosity) it may rise by at most 0.5 % of its start over its running minimum.
 // Hidden, 55 s a profile on 2 threads. Measured: the studies' numerics 2.4 %, the energy ending at 1.014 of
