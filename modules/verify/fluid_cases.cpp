@@ -239,14 +239,22 @@ Verification verify_oscillation(const OscillationParams& p) {
           describe(p) + ", " + std::to_string(crossings.size()) + " zero crossings of Ixx - Iyy" + r.failure};
 }
 
-Verification verify_oscillation_damping(const OscillationParams& p) {
-  const Ringing r = ring_mode_2(p);
+namespace {
+// The largest |Ixx - Iyy| over the last of `periods`, over the first swing's (which peaks at T/4); NaN for
+// a run that became unstable.
+double last_swing_over_first(const Ringing& r, double periods) {
   double first = 0.0, last = 0.0;
   for (std::size_t k = 0; k < r.t.size(); ++k) {
-    if (r.t[k] <= 0.5 * r.period) first = std::max(first, std::abs(r.d[k]));  // the first swing peaks at T/4
-    if (r.t[k] >= (p.periods - 1.0) * r.period) last = std::max(last, std::abs(r.d[k]));
+    if (r.t[k] <= 0.5 * r.period) first = std::max(first, std::abs(r.d[k]));
+    if (r.t[k] >= (periods - 1.0) * r.period) last = std::max(last, std::abs(r.d[k]));
   }
-  const double ratio = first > 0.0 && r.failure.empty() ? last / first : std::numeric_limits<double>::quiet_NaN();
+  return first > 0.0 && r.failure.empty() ? last / first : std::numeric_limits<double>::quiet_NaN();
+}
+}  // namespace
+
+Verification verify_oscillation_damping(const OscillationParams& p) {
+  const Ringing r = ring_mode_2(p);
+  const double ratio = last_swing_over_first(r, p.periods);
   return {named("oscillation-damping", p), "largest |Ixx - Iyy| over the last period / the first swing's", ratio, 1.0,
           std::isfinite(ratio) ? std::max(0.0, ratio - 1.0) : ratio, 0.05,
           describe(p) + ", " + fmt_num(p.periods) + " periods, water's viscosity: an unforced drop cannot gain amplitude" + r.failure};
@@ -258,15 +266,10 @@ Verification verify_oscillation_damping(const OscillationParams& p) {
 // of the last period: the smallest decay a drop with water's viscosity and any other dissipation can have.
 Verification verify_oscillation_decay(const OscillationParams& p) {
   const Ringing r = ring_mode_2(p);
-  double first = 0.0, last = 0.0;
-  for (std::size_t k = 0; k < r.t.size(); ++k) {
-    if (r.t[k] <= 0.5 * r.period) first = std::max(first, std::abs(r.d[k]));
-    if (r.t[k] >= (p.periods - 1.0) * r.period) last = std::max(last, std::abs(r.d[k]));
-  }
   const Material w = water();
   const double nu = w.mu / w.rho, elapsed = (p.periods - 1.25) * r.period;
   const double bound = std::exp(-4.0 * nu * elapsed / (p.radius * p.radius));
-  const double ratio = first > 0.0 && r.failure.empty() ? last / first : std::numeric_limits<double>::quiet_NaN();
+  const double ratio = last_swing_over_first(r, p.periods);
   return {named("oscillation-decay", p), "largest |Ixx - Iyy| over the last period / the first swing's", ratio, bound,
           std::isfinite(ratio) ? std::max(0.0, ratio - bound) : ratio, 0.05,
           describe(p) + ", " + fmt_num(p.periods) + " periods: water's viscosity alone lets the swing keep at most " +
