@@ -58,6 +58,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   // R/dx = 16 and 20 (3 dx deep); at 20 U none at R/dx = 20 and 30.
   if (d.sound_speed <= 0.0) c.sound_speed = 2.0 * std::max(default_sound_speed(c), 10.0 * d.sweep_speed);
   c.model.ice = d.ice;
+  c.model.ice_repulsion = d.ice_repulsion;
   c.model.artificial_stress = d.artificial_stress;
   c.model.particle_shifting = particle_shifting_A(d);
   c.model.artificial_viscosity = artificial_viscosity_alpha(d);

@@ -85,6 +85,8 @@ struct DropletImpact {
   // paper's icing time gets its fall with impact speed. Off here, so a bare DropletImpact has ice of
   // the physical conductivity.
   IceConductivityCorrection ice{};
+  // eq. 25-28's repulsion against ice as well as walls (ModelOptions::ice_repulsion); false: walls only
+  bool ice_repulsion = true;
 };
 
 // A coefficient given at R/dx = held_cells, run at R/dx = cells: scaled by cells / held_cells where
@@ -204,6 +206,7 @@ inline std::vector<CaseParameter> case_parameters(const DropletImpact& d) {
           {"ice.correction", text_of(d.ice.enabled)},
           {"ice.alpha0", text_of(d.ice.alpha0)},
           {"ice.influence", text_of(d.ice.X)},
+          {"ice.repulsion", text_of(d.ice_repulsion)},
           {"numerics.resolution", text_of(static_cast<double>(d.cells))},
           {"numerics.sound_speed", text_of(d.sound_speed)},
           {"numerics.gap", text_of(d.gap)},

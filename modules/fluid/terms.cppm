@@ -163,11 +163,16 @@ inline double repulsion_shape(double eta) {
 
 // eq. 25-28 (Zhang & Liu 2018): a liquid particle is pushed off wall and ice particles by
 // 0.01 c^2 chi f(eta) x_ij / |x_ij|^2, chi = 1 - |x_ij|/dd for |x_ij| < dd, eta = |x_ij|/(0.83 h).
+// Ice forms where liquid is, so a liquid particle can be any distance from new ice; under 1e-4 dd the
+// push throws it into the wall at hundreds of m/s in one step (docs/limitations.md, "Liquid on ice").
+// against_ice = false: walls only, and ice bounds the liquid by the pressure it carries (WallPressure).
 template <int D> struct WallRepulsion {
+  bool against_ice = true;
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     // from |x_ij|^2: the square root is taken for the few pairs inside dd only
     const double r2 = q.xij.squaredNorm();
-    if (!is_solid(c.P.kind[q.j]) || r2 >= c.k.dx * c.k.dx) return;
+    const Kind kj = c.P.kind[q.j];
+    if (kj == Kind::fluid || (kj == Kind::ice && !against_ice) || r2 >= c.k.dx * c.k.dx) return;
     const double r = std::sqrt(r2), chi = 1.0 - r / c.k.dx;
     const double f = repulsion_shape(r / (0.83 * c.k.h));
     s.dv += q.xij * (0.01 * c.k.c0 * c.k.c0 * chi * f / r2);

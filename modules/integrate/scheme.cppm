@@ -62,6 +62,7 @@ template <int D, class Interface_, bool viscous_, bool stress_, bool shifting_, 
   ArtificialViscosity<D> artificial_viscosity;
   ArtificialStress<D> artificial_stress;
   ParticleShifting<D> particle_shifting;
+  WallRepulsion<D> wall_repulsion;
   VelocityCorrection<D> velocity_correction;
   bool renormalised;  // Antuono's D_i, from RenormalisedDiffusionSweeps, is added a particle
 };
@@ -99,7 +100,7 @@ template <class Rates, int D> Rates rates_sweep_of(const ModelOptions& o, const 
   return Rates{DensityDiffusion<D>{renormalised ? 0.0 : o.delta, k},
                ArtificialViscosity<D>{o.artificial_viscosity, o.wall_viscosity == WallViscosity::symmetric},
                ArtificialStress<D>{o.artificial_stress, inverse_W_dx}, ParticleShifting<D>{o.particle_shifting, inverse_W_dx},
-               VelocityCorrection<D>{o.beta_xsph}, renormalised};
+               WallRepulsion<D>{o.ice_repulsion}, VelocityCorrection<D>{o.beta_xsph}, renormalised};
 }
 
 template <int D> AnyRatesSweep<D> rates_sweep_for(const ModelOptions& o, const FluidConstants<D>& k, double inverse_W_dx) {

@@ -170,7 +170,7 @@ template <int D, class Rates, class Pairs> double run_sweep(const Rates& r, Eval
       optional(std::bool_constant<Rates::viscous>{}, LaminarViscosity<D>{}),
       optional(std::bool_constant<Rates::stress>{}, r.artificial_stress),
       optional(std::bool_constant<Rates::shifting>{}, r.particle_shifting),
-      std::make_tuple(WallRepulsion<D>{}),
+      std::make_tuple(r.wall_repulsion),
       optional(std::bool_constant<Rates::xsph>{}, r.velocity_correction));
   constexpr bool conducts = Rates::heat != HeatTerms::none;  // held particles too: their rate books the heat they take in
   constexpr bool work_on = Rates::heat == HeatTerms::conduction_and_work;

@@ -195,10 +195,11 @@ void apply_surface(const toml::table& t, const std::string& path, DropletImpact&
 
 void apply_ice(const toml::table& t, const std::string& path, DropletImpact& d) {
 // eq. 31-33
-  known_keys(path, t, "ice", {"correction", "alpha0", "influence"});
+  known_keys(path, t, "ice", {"correction", "alpha0", "influence", "repulsion"});
   if (t.contains("correction")) d.ice.enabled = boolean(path, t, "ice", "correction");
   if (t.contains("alpha0")) d.ice.alpha0 = number(path, t, "ice", "alpha0");
   if (t.contains("influence")) d.ice.X = number(path, t, "ice", "influence");
+  if (t.contains("repulsion")) d.ice_repulsion = boolean(path, t, "ice", "repulsion");
 }
 
 void apply_numerics(const toml::table& t, const std::string& path, DropletImpact& d) {

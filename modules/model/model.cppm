@@ -70,6 +70,9 @@ struct ModelOptions {
   // true: the wall particles at the liquid's edge carry the contact-angle normal too (WallContactNormal),
   // which holds a 120-degree cap at rest; false: the liquid's bottom row alone
   bool wall_contact_normals = false;
+  // eq. 25-28's repulsion against ice particles as well as walls (the paper); false: walls only, ice
+  // bounding the liquid by its wall pressure (rime.fluid WallRepulsion)
+  bool ice_repulsion = true;
   IceConductivityCorrection ice{};
   bool heat = true;                  // energy equation on
   bool work_terms = true;            // pressure work and viscous heating of eq. 6

@@ -47,6 +47,7 @@ wall_contact_normals = true
 correction = false
 alpha0 = 1.2
 influence = 0.8
+repulsion = false
 [numerics]
 resolution = 12
 sound_speed = 30
@@ -69,6 +70,8 @@ artificial_stress = 0.3
   CHECK_FALSE(d.ice.enabled);
   CHECK(d.ice.alpha0 == 1.2);
   CHECK(d.ice.X == 0.8);
+  CHECK_FALSE(d.ice_repulsion);
+  CHECK(parse("").ice_repulsion);
   CHECK(d.cells == 12);
   CHECK(d.sound_speed == 30.0);
   CHECK(d.gap == 0.5);

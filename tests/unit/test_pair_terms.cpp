@@ -334,3 +334,22 @@ TEST_CASE("the artificial viscosity of a wall does not lift a particle sliding a
   const Vec<2> down(0.0, -1.0);
   CHECK_THAT(wall_viscosity_on(down, true)[1], WithinRel(0.5 * wall_viscosity_on(down, false)[1], 1e-12));
 }
+
+// Ice forms where the liquid is, so a liquid particle can sit on new ice; there eq. 25-28's push of
+// order 0.01 c^2 / r throws it (docs/limitations.md, "Liquid on ice"). ice_repulsion = false keeps
+// the push off walls only.
+TEST_CASE("eq. 25-28 pushes a liquid particle off walls, and off ice unless ice_repulsion is off", "[unit][fluid][wall]") {
+  TwoParticles two(Vec<2>(0.0, -1e-4 * 1e-4), 1000.0, 1000.0);  // 1e-4 spacings under particle 0
+  const auto push = [&](Kind kind, bool against_ice) {
+    two.P.kind[1] = kind;
+    RateSum<2> s;
+    WallRepulsion<2>{against_ice}(two.context(), two.pair(), s);
+    return s.dv;
+  };
+  const double expected = 0.01 * two.k.c0 * two.k.c0 * (1.0 - 1e-4) * (2.0 / 3.0) / 1e-8;  // chi f / r
+  CHECK_THAT(push(Kind::ice, true)[1], WithinRel(expected, 1e-9));
+  CHECK(push(Kind::ice, true)[1] > 1e8);  // m/s^2: hundreds of m/s within one step of 1e-7 s
+  CHECK(push(Kind::ice, false).isZero());
+  CHECK_THAT(push(Kind::wall, false)[1], WithinRel(expected, 1e-9));
+  CHECK(push(Kind::fluid, true).isZero());
+}
