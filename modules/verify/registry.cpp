@@ -16,8 +16,8 @@ std::vector<std::string> verification_names() {
 }
 
 std::vector<std::string> other_verification_names() {
-  std::vector<std::string> names{"surface-band", "surface-band-settled", "oscillation-damping", "oscillation-decay", "drop-energy", "sessile-energy",
-                                 "contact-angle-long",
+  std::vector<std::string> names{"surface-band", "surface-band-settled", "oscillation-damping", "oscillation-decay", "drop-energy",
+                                 "sessile-energy", "contact-angle-long",
                                  "contact-angle-long-symmetric", "contact-angle-long-two-rows", "contact-angle-long-wall-normals",
                                  "early-spreading-3d"};
   for (const char* base :
