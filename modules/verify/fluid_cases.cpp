@@ -260,10 +260,10 @@ Verification verify_oscillation_damping(const OscillationParams& p) {
           describe(p) + ", " + fmt_num(p.periods) + " periods, water's viscosity: an unforced drop cannot gain amplitude" + r.failure};
 }
 
-// A viscous drop's swing falls: the largest |Ixx - Iyy| over the last period, over the first swing's, at
-// most exp(-4 nu (periods - 1) T / R^2) of water's nu alone (the amplitude's decay rate 2 n (n - 1) nu / R^2
-// of a 2-D mode n, by Lamb's dissipation of the irrotational mode), from the first swing's peak to the start
-// of the last period: the smallest decay a drop with water's viscosity and any other dissipation can have.
+// A viscous drop's swing falls: the largest |Ixx - Iyy| over the last period, over the first swing's, is at
+// most exp(-4 nu t / R^2) with water's nu alone (the amplitude's decay rate 2 n (n - 1) nu / R^2 of a 2-D
+// mode n, by Lamb's dissipation of the irrotational mode) and t = (periods - 1.25) T, from the first swing's
+// peak at T/4 to the start of the last period: the least decay a drop with water's viscosity can have.
 Verification verify_oscillation_decay(const OscillationParams& p) {
   const Ringing r = ring_mode_2(p);
   const Material w = water();

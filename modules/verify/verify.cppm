@@ -82,14 +82,14 @@ Verification verify_oscillation(const OscillationParams& = {});
 // Measured: the largest |Ixx - Iyy| over the last period over the first swing's; it must not pass 1 by more
 // than the reading's 5 % (2-D viscous theory, 4 nu / R^2 with water's and the artificial viscosity, has it fall to about 0.8).
 Verification verify_oscillation_damping(const OscillationParams& = {});
-// 3d. The same swing against the decay water's viscosity alone gives it over `periods` (8 by the registry),
-// exp(-4 nu t / R^2) from the first swing's peak: an unforced drop whose swing keeps more gains energy from
-// its numerics as fast as the viscosity takes it (docs/limitations.md). Within 0.05 of the first swing.
-Verification verify_oscillation_decay(const OscillationParams& = {});
 // 3c. The same drop's mechanical energy, kinetic + sigma x outline (rime.observe), over `periods`: an
 // unforced drop never gains energy. Measured: the largest rise of the energy over its running minimum, as
 // a fraction of the energy at the start (issue tolerance 0.5 %; the mode's own kinetic energy is 0.2 % of it).
 Verification verify_free_drop_energy(const OscillationParams& = {});
+// 3d. The same swing against the decay water's viscosity alone gives it over `periods` (8 by the registry),
+// exp(-4 nu t / R^2) from the first swing's peak: an unforced drop whose swing keeps more gains energy from
+// its numerics as fast as the viscosity takes it (docs/limitations.md). Within 0.05 of the first swing.
+Verification verify_oscillation_decay(const OscillationParams& = {});
 
 // 4. A drop on the wall without gravity settles to the requested static contact angle.
 struct ContactAngleParams {
