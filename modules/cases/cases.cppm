@@ -61,6 +61,7 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   c.model.ice_repulsion = d.ice_repulsion;
   c.model.artificial_stress = d.artificial_stress;
   c.model.particle_shifting = particle_shifting_A(d);
+  c.model.shifting_speed = d.shifting_speed;
   c.model.artificial_viscosity = artificial_viscosity_alpha(d);
   c.model.surface_force = d.surface_force;
   c.model.band_ramp = d.band_ramp;

@@ -64,6 +64,7 @@ struct DropletImpact {
   // > 0: particle_shifting is A at R/dx = this, and A goes with R/dx from there, so that the shifting's
   // diffusivity A h |v| is the same at every resolution, as artificial_viscosity_cells holds alpha's
   int particle_shifting_cells = 0;
+  ShiftingSpeed shifting_speed = ShiftingSpeed::particle;  // the speed that scales the shift (ModelOptions)
   // alpha of eq. 9 (ModelOptions::artificial_viscosity). Its viscosity alpha h c / 8 halves with each halving of
   // the spacing, so a resolution study at fixed alpha is one of a liquid growing less viscous (README).
   double artificial_viscosity = 0.1;
@@ -126,6 +127,7 @@ inline void apply_profile(DropletImpact& d, ModelProfile p) {
     d.surface_force = s.surface_force;
     d.band_ramp = 0.0;
     d.particle_shifting = s.particle_shifting;
+    d.shifting_speed = s.shifting_speed;
   }
 }
 // The profile of that name; nullopt for another.
@@ -216,6 +218,7 @@ inline std::vector<CaseParameter> case_parameters(const DropletImpact& d) {
           {"numerics.artificial_stress", text_of(d.artificial_stress)},
           {"numerics.particle_shifting", text_of(d.particle_shifting)},
           {"numerics.particle_shifting_resolution", text_of(static_cast<double>(d.particle_shifting_cells))},
+          {"numerics.shifting_speed", named(d.shifting_speed == ShiftingSpeed::support, "support", "particle")},
           {"numerics.model", profile_names[static_cast<int>(d.model)]},
           {"numerics.surface_force", forms[static_cast<int>(d.surface_force)]},
           {"numerics.band_ramp", text_of(d.band_ramp)},

@@ -15,6 +15,7 @@ template <int D> struct RateSum {
   Vec<D> dv = Vec<D>::Zero();
   Vec<D> dx = Vec<D>::Zero();  // correction of the advection velocity (eq. 34)
   Vec<D> gradC = Vec<D>::Zero();  // particle concentration gradient (ParticleShifting)
+  double support_speed = 0.0;  // the fastest liquid neighbour's |v| (ParticleShifting)
 };
 
 // 1/((rho_i + rho_j)/2), shared by several terms (as rime.sph's softened_inverse_r2): written once, the
@@ -101,19 +102,24 @@ template <int D> struct ArtificialStress {
 // and ice complete the support). Near the free surface (nhat_i != 0) only its part along the surface,
 // (I - nhat nhat) dr_s, so the surface is not pushed out; on it (smoothed colour below
 // surface_colour, as Sun et al. 2017 leave their surface particles) none, since along the surface
-// the gradient drives the tip of a lamella outward. A particle at rest is not shifted.
+// the gradient drives the tip of a lamella outward. |v| is the particle's own speed, or with support the
+// fastest liquid speed in its support (itself included): by a no-slip wall the liquid is slow, and there
+// particles shifted at their own speed drew together onto single points. A liquid at rest is not shifted.
 template <int D> struct ParticleShifting {
   double A;
   double inverse_W_dx;  // 1 / W(dx)
+  bool support = false;  // |v| from the support, not the particle alone
   double surface_colour = 0.75;
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const double f = q.W * inverse_W_dx, f2 = f * f;
     s.gradC += q.gradW * (c.V(q.j) * (1.0 + 0.2 * f2 * f2));
+    if (support && c.P.kind[q.j] == Kind::fluid) s.support_speed = std::max(s.support_speed, c.P.v[q.j].norm());
   }
   // dr_s / dt, added to the advection velocity
   Vec<D> velocity(const Context<D>& c, std::size_t i, const RateSum<D>& s) const {
     if (c.aux.cbar[i] < surface_colour) return Vec<D>::Zero();
-    Vec<D> u = s.gradC * (-A * c.k.h * c.P.v[i].norm());
+    const double speed = support ? std::max(s.support_speed, c.P.v[i].norm()) : c.P.v[i].norm();
+    Vec<D> u = s.gradC * (-A * c.k.h * speed);
     const Vec<D>& n = c.aux.nhat[i];
     return n.isZero() ? u : Vec<D>(u - n * n.dot(u));
   }

@@ -207,7 +207,7 @@ void apply_numerics(const toml::table& t, const std::string& path, DropletImpact
              {"resolution", "sound_speed", "gap", "artificial_stress", "particle_shifting", "surface_force", "band_ramp", "model",
               "density_diffusion", "wall_viscosity", "artificial_viscosity", "artificial_viscosity_resolution",
               "artificial_viscosity_held_coarser",
-              "particle_shifting_resolution"});
+              "particle_shifting_resolution", "shifting_speed"});
   // the profile first: the section's other keys override its choices
   if (t.contains("model")) apply_profile(d, *profile_named(text(path, t, "numerics", "model", {"studies", "paper", "settling"})));
   if (t.contains("resolution")) d.cells = whole(path, t, "numerics", "resolution");
@@ -224,6 +224,9 @@ void apply_numerics(const toml::table& t, const std::string& path, DropletImpact
   if (t.contains("particle_shifting")) d.particle_shifting = number(path, t, "numerics", "particle_shifting");
   if (t.contains("band_ramp")) d.band_ramp = number(path, t, "numerics", "band_ramp");
   if (t.contains("particle_shifting_resolution")) d.particle_shifting_cells = whole(path, t, "numerics", "particle_shifting_resolution");
+  if (t.contains("shifting_speed"))
+    d.shifting_speed = text(path, t, "numerics", "shifting_speed", {"particle", "support"}) == "support" ? ShiftingSpeed::support
+                                                                                                      : ShiftingSpeed::particle;
   if (t.contains("surface_force")) {
     const auto form = text(path, t, "numerics", "surface_force", {"shepard", "consistent", "consistent_normal"});
     d.surface_force = form == "consistent" ? SurfaceForce::consistent

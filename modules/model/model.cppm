@@ -34,6 +34,10 @@ enum class Integrator { predictor_corrector, verlet };
 // particles; symmetric, both ways at half strength, which does not lift the liquid sliding on a wall
 // (rime.fluid ArtificialViscosity; README, Model decisions).
 enum class WallViscosity { approaching_only, symmetric };
+// The speed that scales a particle's shift (rime.fluid ParticleShifting): particle, its own |v_i|
+// (Skillen et al. 2013); support, the fastest liquid speed in its kernel support, which keeps shifting
+// the slow liquid by a no-slip wall, where particles shifted at their own speed drew together in pairs.
+enum class ShiftingSpeed { particle, support };
 
 // Coefficients of the stable time step (eq. 37 completed as in the paper notes):
 // dt = min(cfl h/(c + |v|max), force sqrt(h/|f|max), viscous rho h^2/mu,
@@ -53,6 +57,7 @@ struct ModelOptions {
   double beta_xsph = 0.05;           // velocity correction, eq. 34
   double artificial_stress = 0.0;    // epsilon of Monaghan's artificial stress (0: off, the paper's model)
   double particle_shifting = 0.0;    // A of ParticleShifting (0: off, the paper's model; Skillen et al.: 1-6)
+  ShiftingSpeed shifting_speed = ShiftingSpeed::particle;
   double min_correction_eigenvalue = 0.2;
   double normal_threshold = 0.05;    // eq. 21's epsilon in |n| > epsilon/h (paper: 0.01; see ColourGradient)
   double band_ramp = 0.0;            // BandWeight's ramp past normal_threshold (0: eq. 21's switch)
@@ -103,9 +108,9 @@ struct ModelOptions {
 //   paper:    the paper's model as printed, with its documented failures: eq. 21's epsilon = 0.01, eq.
 //             18/24's wall colour, eq. 9 with its approaching-only switch at walls and alpha = 0.1 at
 //             every resolution, no particle shifting or artificial stress;
-//   settling: the colour-normal surface force with particle shifting A = 0.5, chosen by the free drop's
-//             energy, its mode-2 swing and the impact's rest (docs/model.md; docs/limitations.md has what it
-//             does not hold).
+//   settling: the colour-normal surface force with particle shifting A = 0.5 at its support's speed,
+//             chosen by the free drop's energy, its mode-2 swing, the impact's rest and its liquid particles
+//             kept apart (docs/model.md; docs/limitations.md has what it does not hold).
 enum class ModelProfile { studies, paper, settling };
 constexpr const char* profile_names[] = {"studies", "paper", "settling"};
 
@@ -114,6 +119,7 @@ constexpr const char* profile_names[] = {"studies", "paper", "settling"};
 struct SettlingChoices {
   SurfaceForce surface_force = SurfaceForce::consistent_normal;
   double particle_shifting = 0.5;
+  ShiftingSpeed shifting_speed = ShiftingSpeed::support;
 };
 
 // The choices of profile p on o; studies keeps o's.
@@ -133,6 +139,7 @@ inline void apply_profile(ModelOptions& o, ModelProfile p) {
     o.surface_force = s.surface_force;
     o.band_ramp = 0.0;
     o.particle_shifting = s.particle_shifting;
+    o.shifting_speed = s.shifting_speed;
   }
 }
 

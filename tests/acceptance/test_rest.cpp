@@ -67,3 +67,42 @@ TEST_CASE("with the settling profile a drop comes to rest", "[.][rest][acceptanc
   CHECK(r.highest_late <= 1.5 * R);
   CHECK(r.final_kinetic <= 0.01 * r.peak_kinetic);
 }
+
+namespace {
+// The closest two liquid particles come, over `droplet_times` R/U of Hu's 2 m/s drop at R/dx = `cells`
+// with the settling profile, in spacings.
+double closest_liquid_pair(int cells, double droplet_times, void (*change)(DropletImpact&) = nullptr) {
+  DropletImpact d = hu_case(2.0, cells);
+  d.heat = false;
+  apply_profile(d, ModelProfile::settling);
+  if (change) change(d);
+  RunOptions o = impact_run(d);
+  o.heat_stage = false;
+  o.t_end = droplet_times * droplet_time(d);
+  o.every = 0.1 * droplet_time(d);
+  const Case<2> c = droplet_on_wall<2>(d);
+  double closest = std::numeric_limits<double>::infinity();
+  for (const auto& s : simulate(c, o))
+    for (std::size_t i = 0; i < s.x.size(); ++i)
+      for (std::size_t j = i + 1; j < s.x.size() && s.kind[i] == Kind::fluid; ++j)
+        if (s.kind[j] == Kind::fluid) closest = std::min(closest, (s.x[i] - s.x[j]).norm());
+  return closest / c.dx;
+}
+}  // namespace
+
+// By the no-slip wall the liquid is slow; shifted at its own speed, liquid particles there drew together
+// onto single points from R/dx = 20 on (0.011 spacings by 3 R/U; none at R/dx = 12 or 16), and a frozen
+// one of such a pair threw the other into the wall (docs/limitations.md). Shifted at the fastest speed
+// they keep apart: 0.16 spacings and more over 9 R/U.
+TEST_CASE("with the settling profile no two liquid particles of an impact draw onto one point", "[acceptance][rest]") {
+  const double closest = closest_liquid_pair(20, 3.0);
+  INFO("closest liquid pair " << closest << " spacings");
+  CHECK(closest >= 0.1);
+}
+
+// The same run shifted at each particle's own speed: the pairing the profile's choice removes.
+TEST_CASE("shifted at their own speed, liquid particles by the wall draw onto one point", "[.][acceptance][rest]") {
+  const double closest = closest_liquid_pair(20, 3.0, [](DropletImpact& d) { d.shifting_speed = ShiftingSpeed::particle; });
+  INFO("closest liquid pair " << closest << " spacings");
+  CHECK(closest < 0.1);
+}

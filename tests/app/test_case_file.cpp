@@ -103,6 +103,11 @@ TEST_CASE("particle shifting is read from [numerics]", "[case-file]") {
   CHECK(held.particle_shifting_cells == 20);
   CHECK(droplet_on_wall<2>(held).model.particle_shifting == 0.5);
   CHECK_THAT(error_of("[numerics]\nparticle_shifting_resolution = 2\n"), ContainsSubstring("numerics.particle_shifting_resolution"));
+  CHECK(droplet_on_wall<2>(parse("[numerics]\nshifting_speed = \"support\"\n")).model.shifting_speed == ShiftingSpeed::support);
+  CHECK(droplet_on_wall<2>(parse("")).model.shifting_speed == ShiftingSpeed::particle);
+  CHECK(parse("[numerics]\nmodel = \"settling\"\n").shifting_speed == ShiftingSpeed::support);
+  CHECK(parse("[numerics]\nmodel = \"settling\"\nshifting_speed = \"particle\"\n").shifting_speed == ShiftingSpeed::particle);
+  CHECK_THAT(error_of("[numerics]\nshifting_speed = \"slowest\"\n"), ContainsSubstring("numerics.shifting_speed"));
   CHECK(parse("[numerics]\nsurface_force = \"consistent\"\n").surface_force == SurfaceForce::consistent);
   CHECK(parse("[numerics]\nsurface_force = \"consistent_normal\"\n").surface_force == SurfaceForce::consistent_normal);
   CHECK(parse("").surface_force == SurfaceForce::shepard);

@@ -111,8 +111,8 @@ TEST_CASE("along the colour normal a free drop's mode-2 oscillation does not gro
   check_verification_rows(run_verification("oscillation-damping-consistent-normal"));
 }
 // The settling profile's drop (the colour normal with particle shifting) at R/dx = 20, 13 s on 2 threads:
-// 0.932 (`rime verify --model settling --scale 0.6667 oscillation-damping`); at the registry's R/dx = 30
-// 1.017, with its band ramp 1.33.
+// 0.864 (`rime verify --model settling --scale 0.6667 oscillation-damping`); at the registry's R/dx = 30
+// 0.973.
 TEST_CASE("with the settling profile a free drop's mode-2 oscillation does not grow", "[fluid][verification][surface]") {
   const auto rows = run_verification("oscillation-damping", 2.0 / 3.0, "data", ModelProfile::settling);
   REQUIRE(rows.size() == 1);
@@ -121,9 +121,8 @@ TEST_CASE("with the settling profile a free drop's mode-2 oscillation does not g
 }
 
 // The settling profile's drop against the decay water's viscosity alone gives it (R/dx = 20, 8 periods,
-// hidden: 33 s on 2 threads). Known to fail: the swing keeps 1.04 of itself over the last period, where
-// exp(-4 nu t / R^2) allows 0.77; it keeps 0.94-1.23 through every period, so the numerics feed the mode
-// as fast as the viscosity drains it.
+// hidden: 30 s on 2 threads). Known to fail: the swing keeps 0.894 of itself over the last period, where
+// exp(-4 nu t / R^2) allows 0.773.
 TEST_CASE("with the settling profile a free drop's swing decays at least as water's viscosity makes it", "[.][fluid][oscillation-decay][!mayfail]") {
   check_verification_rows(run_verification("oscillation-decay", 1.0, "data", ModelProfile::settling));
 }
@@ -131,15 +130,15 @@ TEST_CASE("with the settling profile a free drop's swing decays at least as wate
 // An unforced drop never gains mechanical energy (kinetic + surface): over 100 ms (10.5 mode-2 periods,
 // R/dx = 20, water's viscosity) it may rise by at most 0.5 % of its start over its running minimum.
 // Hidden, 55 s a profile on 2 threads. Measured: the studies' numerics 2.4 %, the energy ending at 1.014 of
-// its start; the settling profile 0.62 %, ending at 0.983 (with its band ramp 19 %, a particle thrown at
-// 47 ms); `consistent_normal` alone 0.41 % until a particle leaves the drop at 99 ms.
+// its start; the settling profile 0.67 % until a particle leaves the drop at 91.6 ms; `consistent_normal`
+// alone 0.41 % until a particle leaves it at 99 ms.
 TEST_CASE("a free drop never gains mechanical energy over 100 ms", "[.][fluid][energy][!mayfail]") {
   for (const ModelProfile m : {ModelProfile::studies, ModelProfile::settling})
     check_verification_rows(run_verification("drop-energy", 1.0, "data", m));
 }
 // The same for caps on the wall at 30 / 60 / 90 / 120 / 150 deg, from the 90-degree cap, water's viscosity
-// (hidden, 4 min). Measured with the settling profile: every cap loses a particle, at 30 / 91 / 74 / 64 /
-// 36 ms.
+// (hidden, 4 min). Measured with the settling profile: the 30 / 120 / 150-degree caps lose a particle at
+// 26 / 38 / 49 ms, the 60 / 90-degree caps gain 8.8 / 14.9 % of their energy.
 TEST_CASE("a drop on the wall never gains mechanical energy over 100 ms", "[.][fluid][energy][!mayfail]") {
   check_verification_rows(run_verification("sessile-energy", 1.0, "data", ModelProfile::settling));
 }

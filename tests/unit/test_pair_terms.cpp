@@ -116,6 +116,33 @@ TEST_CASE("particle shifting moves a particle away from a close neighbour, along
   }
 }
 
+// With support the shift goes with the fastest liquid speed the particle's kernel sees: a particle slowed
+// by a no-slip wall is shifted as its faster neighbours are, and a liquid wholly at rest is left where it is.
+TEST_CASE("shifted at its support's speed, a slow particle moves away from a close neighbour", "[unit][fluid]") {
+  TwoParticles two = TwoParticles::half_spacing_apart();
+  const ParticleShifting<2> shifting{2.0, two.inverse_W_dx(), true};
+  two.aux.cbar = {1.0, 1.0};
+  two.P.v[0] = Vec<2>(0.0, -0.01);
+  two.P.v[1] = Vec<2>(3.0, 0.0);
+  RateSum<2> s;
+  shifting(two.context(), two.pair(), s);
+  const Vec<2> u = shifting.velocity(two.context(), 0, s);
+  CHECK(u[0] < 0.0);
+  CHECK_THAT(u[0], WithinRel(-2.0 * two.k.h * 3.0 * s.gradC[0], 1e-12));
+  SECTION("a wall particle's zero speed does not count") {
+    two.P.kind[1] = Kind::wall;
+    RateSum<2> by_wall;
+    shifting(two.context(), two.pair(), by_wall);
+    CHECK_THAT(shifting.velocity(two.context(), 0, by_wall)[0], WithinRel(-2.0 * two.k.h * 0.01 * by_wall.gradC[0], 1e-12));
+  }
+  SECTION("at rest, none") {
+    two.P.v = {Vec<2>::Zero(), Vec<2>::Zero()};
+    RateSum<2> still;
+    shifting(two.context(), two.pair(), still);
+    CHECK(shifting.velocity(two.context(), 0, still).isZero());
+  }
+}
+
 // Wall normal n_w = +y; the liquid normal points into the liquid (-y on a film's top).
 TEST_CASE("the contact-angle normal is turned only where the surface leans on the wall", "[unit][fluid][wetting]") {
   const double theta = 60.0 * pi / 180.0;
