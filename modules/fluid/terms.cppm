@@ -170,7 +170,7 @@ inline double repulsion_shape(double eta) {
 // eq. 25-28 (Zhang & Liu 2018): a liquid particle is pushed off wall and ice particles by
 // 0.01 c^2 chi f(eta) x_ij / |x_ij|^2, chi = 1 - |x_ij|/dd for |x_ij| < dd, eta = |x_ij|/(0.83 h).
 // Ice forms where liquid is, so a liquid particle can be any distance from new ice; under 1e-4 dd the
-// push throws it into the wall at hundreds of m/s in one step (docs/limitations.md, "Liquid on ice").
+// push throws it into the wall at hundreds of m/s in one step (docs/limitations.md, "Shifted at its own speed").
 // against_ice = false: walls only, and ice bounds the liquid by the pressure it carries (WallPressure).
 template <int D> struct WallRepulsion {
   bool against_ice = true;

@@ -30,7 +30,7 @@ set -e
 [ "$rc" -eq 2 ]
 grep -q "^rime: --model settling: case 'hydrostatic' does not take a model profile; these do: laplace," "$out/profile.err"
 # the summary says how the flow stage ended: the settling profile's drop comes to rest (at R/dx = 6 by
-# 10.3 R/U, past the studies' fixed 4 R/U), a --flow-until ends it at its limit
+# 11.4 R/U, past the studies' fixed 4 R/U), a --flow-until ends it at its limit
 "$rime" run --case hu --resolution 6 --model settling --t-end 0.03 --quiet --out "$out/rest" > "$out/rest.log"
 rest=$(sed -nE 's/^  flow stage +[0-9.]+ ms \(([0-9.]+) R\/U\), ended at rest$/\1/p' "$out/rest.log")
 [ -n "$rest" ] && awk -v r="$rest" 'BEGIN { exit !(r > 4.0 && r < 60.0) }'
