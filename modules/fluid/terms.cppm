@@ -15,7 +15,7 @@ template <int D> struct RateSum {
   Vec<D> dv = Vec<D>::Zero();
   Vec<D> dx = Vec<D>::Zero();  // correction of the advection velocity (eq. 34)
   Vec<D> gradC = Vec<D>::Zero();  // particle concentration gradient (ParticleShifting)
-  double support_speed = 0.0;  // the fastest liquid neighbour's |v| (ParticleShifting)
+  double support_speed2 = 0.0;  // the fastest liquid neighbour's |v|^2 (ParticleShifting)
 };
 
 // 1/((rho_i + rho_j)/2), shared by several terms (as rime.sph's softened_inverse_r2): written once, the
@@ -113,12 +113,13 @@ template <int D> struct ParticleShifting {
   void operator()(const Context<D>& c, const Pair<D>& q, RateSum<D>& s) const {
     const double f = q.W * inverse_W_dx, f2 = f * f;
     s.gradC += q.gradW * (c.V(q.j) * (1.0 + 0.2 * f2 * f2));
-    if (support && c.P.kind[q.j] == Kind::fluid) s.support_speed = std::max(s.support_speed, c.P.v[q.j].norm());
+    // |v|^2 a pair, one square root a particle
+    if (support && c.P.kind[q.j] == Kind::fluid) s.support_speed2 = std::max(s.support_speed2, c.P.v[q.j].squaredNorm());
   }
   // dr_s / dt, added to the advection velocity
   Vec<D> velocity(const Context<D>& c, std::size_t i, const RateSum<D>& s) const {
     if (c.aux.cbar[i] < surface_colour) return Vec<D>::Zero();
-    const double speed = support ? std::max(s.support_speed, c.P.v[i].norm()) : c.P.v[i].norm();
+    const double speed = std::sqrt(support ? std::max(s.support_speed2, c.P.v[i].squaredNorm()) : c.P.v[i].squaredNorm());
     Vec<D> u = s.gradC * (-A * c.k.h * speed);
     const Vec<D>& n = c.aux.nhat[i];
     return n.isZero() ? u : Vec<D>(u - n * n.dot(u));

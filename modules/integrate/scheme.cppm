@@ -99,7 +99,8 @@ template <class Rates, int D> Rates rates_sweep_of(const ModelOptions& o, const 
   const bool renormalised = o.density_diffusion == DensityDiffusionForm::antuono;
   return Rates{DensityDiffusion<D>{renormalised ? 0.0 : o.delta, k},
                ArtificialViscosity<D>{o.artificial_viscosity, o.wall_viscosity == WallViscosity::symmetric},
-               ArtificialStress<D>{o.artificial_stress, inverse_W_dx}, ParticleShifting<D>{o.particle_shifting, inverse_W_dx, o.shifting_speed == ShiftingSpeed::support},
+               ArtificialStress<D>{o.artificial_stress, inverse_W_dx},
+               ParticleShifting<D>{o.particle_shifting, inverse_W_dx, o.shifting_speed == ShiftingSpeed::support},
                WallRepulsion<D>{o.ice_repulsion}, VelocityCorrection<D>{o.beta_xsph}, renormalised};
 }
 
