@@ -83,17 +83,19 @@ double closest_liquid_pair(int cells, double droplet_times, void (*change)(Dropl
   const Case<2> c = droplet_on_wall<2>(d);
   double closest = std::numeric_limits<double>::infinity();
   for (const auto& s : simulate(c, o))
-    for (std::size_t i = 0; i < s.x.size(); ++i)
-      for (std::size_t j = i + 1; j < s.x.size() && s.kind[i] == Kind::fluid; ++j)
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (s.kind[i] != Kind::fluid) continue;
+      for (std::size_t j = i + 1; j < s.x.size(); ++j)
         if (s.kind[j] == Kind::fluid) closest = std::min(closest, (s.x[i] - s.x[j]).norm());
+    }
   return closest / c.dx;
 }
 }  // namespace
 
-// By the no-slip wall the liquid is slow; shifted at its own speed, liquid particles there drew together
-// onto single points from R/dx = 20 on (0.011 spacings by 3 R/U; none at R/dx = 12 or 16), and a frozen
-// one of such a pair threw the other into the wall (docs/limitations.md). Shifted at the fastest speed
-// they keep apart: 0.16 spacings and more over 9 R/U.
+// By the no-slip wall the liquid is slow; shifted at its own speed, liquid particles there draw together
+// onto single points from R/dx = 20 on (0.0048 spacings within 3 R/U; none closer than 0.15 at R/dx = 12
+// or 16), and a frozen one of such a pair throws the other into the wall (docs/limitations.md). Shifted
+// at its support's speed, as the profile does, the closest pair keeps 0.175 spacings apart (8.5 s).
 TEST_CASE("with the settling profile no two liquid particles of an impact draw onto one point", "[acceptance][rest]") {
   const double closest = closest_liquid_pair(20, 3.0);
   INFO("closest liquid pair " << closest << " spacings");
