@@ -71,12 +71,14 @@ template <int D, class Pairs> void run_sweep(const ColourSweep<D>& sweep, Evalua
     Mat<D> B = Mat<D>::Zero();
     double cbar = colour ? SmoothedColour<D>{}.self(c, i) : 0.0, wall_cover = 0.0;
     Vec<D> wall_grad = Vec<D>::Zero();
+    bool liquid_near = false;
     for_each_pair(pairs, ev.P.x, ev.aux.L, i, [&](const Pair<D>& q) {
       // element by element: Eigen's outer product went through a stack copy of the pair and stalled
       const double Vj = c.V(q.j);
       for (int a = 0; a < D; ++a)
         for (int b = 0; b < D; ++b) B(a, b) -= q.gradW[a] * q.xij[b] * Vj;
       if (colour) cbar += SmoothedColour<D>{}(c, q);
+      liquid_near = liquid_near || ev.P.kind[q.j] == Kind::fluid;
       if (ev.P.kind[q.j] == Kind::wall) { wall_cover += c.V(q.j) * q.W; wall_grad -= q.gradW * c.V(q.j); }
     });
     // next to a wall, its outward normal from the gradient of the wall's Shepard sum, where that sum passes
@@ -84,8 +86,12 @@ template <int D, class Pairs> void run_sweep(const ColourSweep<D>& sweep, Evalua
     // bottom row, 0.02 two rows; ModelOptions)
     const bool near_wall = wall_cover > sweep.near_wall_cover && wall_grad.norm() > 0.0;
     ev.aux.wall_normal[i] = near_wall ? Vec<D>(wall_grad / wall_grad.norm()) : Vec<D>::Zero();
+    // A lone liquid particle (a droplet of one, thrown or left behind) has only solids in its support: their
+    // one-sided B, inverted, stiffens its pressure against the wall past what the acoustic step resolves,
+    // and at alpha = 0.01 it rings up on the wall from rest (test_lone_particle.cpp). Its plain gradient
+    // stays within the step's bound.
     bool fell_back = true;
-    ev.aux.L[i] = correct && ev.P.kind[i] == Kind::fluid ? sweep.correction.inverse(B, fell_back) : Mat<D>::Identity();
+    ev.aux.L[i] = correct && liquid_near && ev.P.kind[i] == Kind::fluid ? sweep.correction.inverse(B, fell_back) : Mat<D>::Identity();
     ev.aux.cbar[i] = cbar;
   });
 }
