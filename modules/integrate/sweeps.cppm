@@ -87,9 +87,9 @@ template <int D, class Pairs> void run_sweep(const ColourSweep<D>& sweep, Evalua
     const bool near_wall = wall_cover > sweep.near_wall_cover && wall_grad.norm() > 0.0;
     ev.aux.wall_normal[i] = near_wall ? Vec<D>(wall_grad / wall_grad.norm()) : Vec<D>::Zero();
     // A lone liquid particle (a droplet of one, thrown or left behind) has only solids in its support: their
-    // one-sided B, inverted, stiffens its pressure against the wall past what the acoustic step resolves,
-    // and at alpha = 0.01 it rings up on the wall from rest (test_lone_particle.cpp). Its plain gradient
-    // stays within the step's bound.
+    // one-sided B, inverted, amplifies its density rate against the wall past what the acoustic step
+    // resolves, and at alpha = 0.01 it rings up on the wall from rest (test_lone_particle.cpp); with its
+    // plain gradient, or a halved step, it stays at rest.
     bool fell_back = true;
     ev.aux.L[i] = correct && liquid_near && ev.P.kind[i] == Kind::fluid ? sweep.correction.inverse(B, fell_back) : Mat<D>::Identity();
     ev.aux.cbar[i] = cbar;

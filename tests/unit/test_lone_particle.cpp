@@ -54,7 +54,7 @@ Lone lone_particle(double height, double speed, double alpha, double t_end) {
 // paper's alpha, left for 15 ms. Kernel-corrected against the wall alone, its speed rang up from 6e-5 to
 // 4e-3 m/s (and in a 2 m/s impact at alpha = 0.01 to 10 m/s, ending the run at 27.7 ms); with its plain
 // gradient it falls from 1.5e-5 to 3.6e-6 m/s.
-TEST_CASE("a lone liquid particle at rest on the wall stays at rest with a tenth of the paper's alpha", "[fluid][wall]") {
+TEST_CASE("a lone liquid particle at rest on the wall stays at rest with a tenth of the paper's alpha", "[fluid][wall][verification]") {
   const Lone r = lone_particle(0.5, 0.0, 0.01, 15e-3);
   INFO(r.failure);
   REQUIRE(r.failure.empty());
@@ -66,7 +66,7 @@ TEST_CASE("a lone liquid particle at rest on the wall stays at rest with a tenth
 
 // Falling at 2 m/s from 2.5 spacings up: the wall's pressure turns it back 1.55 spacings above the wall's top
 // (measured), and it leaves no faster than it came.
-TEST_CASE("a lone liquid particle landing on the wall at 2 m/s turns back above it", "[fluid][wall]") {
+TEST_CASE("a lone liquid particle landing on the wall at 2 m/s turns back above it", "[fluid][wall][verification]") {
   const Lone r = lone_particle(2.5, 2.0, 0.1, 1e-3);
   INFO(r.failure);
   REQUIRE(r.failure.empty());
