@@ -141,7 +141,7 @@ TEST_CASE("a free drop never gains mechanical energy over 100 ms", "[.][fluid][e
 }
 // The same for caps on the wall at 30 / 60 / 90 / 120 / 150 deg, from the 90-degree cap, water's viscosity
 // (hidden, 4 min). Measured with the settling profile: the 30 / 120 / 150-degree caps lose a particle at
-// 26 / 38 / 49 ms, the 60 / 90-degree caps gain 8.8 / 14.9 % of their energy.
+// 26.3 / 36.2 / 61.0 ms, the 60 / 90-degree caps gain 16.2 / 14.9 % of their energy.
 TEST_CASE("a drop on the wall never gains mechanical energy over 100 ms", "[.][fluid][energy][!mayfail]") {
   check_verification_rows(run_verification("sessile-energy", 1.0, "data", ModelProfile::settling));
 }
