@@ -118,7 +118,8 @@ static_assert(SmoothingKernel<WendlandC2<2>, 2> && SmoothingKernel<WendlandC2<3>
 // eq. 10-11: grad^C W_ij = L_i grad W_ij, L_i = B_i^-1, B_i = sum_j V_j grad_i W_ij (x) (x_j - x_i).
 // B_i is symmetric and close to the identity in a full support. Fallback rule: where its smallest
 // eigenvalue is below `min_eigenvalue` (a free surface or few neighbours make B near-singular),
-// L_i = I, i.e. the plain gradient is used.
+// L_i = I, i.e. the plain gradient is used. The colour sweep (rime.integrate) also keeps L_i = I for a
+// liquid particle with no liquid particle in reach, whose B the wall alone makes.
 template <int D> struct KernelCorrection {
   double min_eigenvalue = 0.2;
   // Returns the correction matrix and whether the fallback was used.
