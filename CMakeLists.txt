@@ -9,7 +9,7 @@ option(RIME_BUILD_TESTS "Build the Catch2 tests" ON)
 option(RIME_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(RIME_BUILD_APPS "Build the rime command-line app" ON)
 option(RIME_MPI "Spread rime sweep's cases over MPI ranks (mpirun -n K rime sweep) where CMake finds MPI" ON)
-option(RIME_BUILD_FUZZ "Build the libFuzzer target of the case-file parser (needs -fsanitize=fuzzer-no-link everywhere)" OFF)
+option(RIME_BUILD_FUZZ "Build the libFuzzer target of the case-file parser (with libFuzzer coverage on the parser's sources)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)

@@ -70,10 +70,12 @@ inline void add_case_options(CLI::App* c, RunArgs& r) {
   c->add_option("--wall-material", r.wall_material, "wall material (data/wall_materials.csv): " + wall_material_names())
       ->check(CLI::IsMember(materials))->default_str("the case's");
   c->add_flag("--physical-ice", r.physical_ice, "ice keeps its own conductivity (the paper's eq. 31-33 correction off)");
-  c->add_option("--model", r.model, "a named set of the numerics: studies (the presets') | paper (as printed) | settling (docs/model.md)")
-      ->check(CLI::IsMember({"studies", "paper", "settling"}))->default_str("the case's");
+  c->add_option("--model", r.model,
+                "a named set of the numerics: settling (the default: to rest, then frozen) | studies (docs/studies.md's: "
+                "held at 4 R/U) | paper (as printed); docs/model.md")
+      ->check(CLI::IsMember({"studies", "paper", "settling"}))->default_str("the case file's, else settling");
   c->add_option("--wall-viscosity", r.wall_viscosity,
-                "eq. 9 against the wall: symmetric (the studies' default, README) | approaching_only (the paper's switch)")
+                "eq. 9 against the wall: symmetric (the presets', README) | approaching_only (the paper's switch)")
       ->check(CLI::IsMember({"approaching_only", "symmetric"}));
   add_override_option(c, "--artificial-viscosity", r.artificial_viscosity,
                       "alpha of eq. 9 (the paper's 0.1; its viscosity alpha h c / 8 goes with h)");

@@ -32,6 +32,13 @@ target_sources(rime
 find_path(TOMLPP_INCLUDE_DIR toml++/toml.h REQUIRED)
 target_include_directories(rime PRIVATE ${TOMLPP_INCLUDE_DIR})
 target_link_libraries(rime PUBLIC rime_abi Eigen3::Eigen PRIVATE HDF5::HDF5 $<BUILD_INTERFACE:rime_warnings>)
+# libFuzzer's coverage on what the case-file fuzzer reaches: the reader, toml++ in it and the parameter
+# checks. Only there: across the whole library it made the sanitizer tests 3.8 times as slow (a restart
+# test, one thread: 37.5 s against 10.0 s), and coverage is a code-generation flag, not one a BMI checks.
+if(RIME_BUILD_FUZZ)
+  set_source_files_properties(io/case_file.cpp io/io.cppm cases/impact.cppm cases/parameters.cppm cases/cases.cppm
+                              PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+endif()
 
 # The verification cases (`rime verify`, the tests): a library of their own, outside the umbrella.
 add_library(rime_verify STATIC)

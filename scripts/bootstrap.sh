@@ -2,9 +2,9 @@
 # SPDX-License-Identifier: MIT
 # Installs what is missing (apt as root, sudo otherwise), then runs one CMake workflow preset.
 # Usage: scripts/bootstrap.sh [install|test|demo]   (install: only install packages)
-#   test: the Release build and all its tests, then the asan build (ASan + UBSan + libFuzzer coverage
-#   on the whole library) with the unit tests, the verification cases that take seconds, short app
-#   runs and the case-file fuzzer
+#   test: the Release build and all its tests, then the asan build (ASan + UBSan on the whole library,
+#   libFuzzer coverage on the case-file reader) with the unit tests, the verification cases that take
+#   seconds, short app runs and the case-file fuzzer
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what=${1:-test}

@@ -91,11 +91,12 @@ if(RIME_BUILD_FUZZ)
     ENVIRONMENT "RIME_DATA_DIR=${PROJECT_SOURCE_DIR}/data" WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
 
-# libFuzzer on the case-file parser (asan preset: the whole library carries -fsanitize=fuzzer-no-link),
+# libFuzzer on the case-file parser (its sources carry -fsanitize=fuzzer-no-link: modules/CMakeLists.txt),
 # seeded from the shipped cases, for a bounded time.
 if(RIME_BUILD_FUZZ AND RIME_BUILD_APPS)
   add_executable(rime_fuzz_case_file fuzz/fuzz_case_file.cpp)
   target_link_libraries(rime_fuzz_case_file PRIVATE rime)
+  target_compile_options(rime_fuzz_case_file PRIVATE -fsanitize=fuzzer-no-link)
   target_link_options(rime_fuzz_case_file PRIVATE -fsanitize=fuzzer)
   set(RIME_FUZZ_SECONDS 30 CACHE STRING "how long CI fuzzes the case-file parser, s")
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)

@@ -60,11 +60,12 @@ struct DropletImpact {
   double wall_thickness = 0.0;
   double gap = 1.0;                 // initial gap between droplet and wall, in dx (0: touching)
   double artificial_stress = 0.0;   // epsilon of Monaghan's artificial stress (ModelOptions), 0: the paper's model
-  double particle_shifting = 0.0;   // A of ParticleShifting (ModelOptions), 0: the paper's model
+  // A of ParticleShifting (ModelOptions); the default profile's 0.5 (settling), 0: the paper's model
+  double particle_shifting = SettlingChoices{}.particle_shifting;
   // > 0: particle_shifting is A at R/dx = this, and A goes with R/dx from there, so that the shifting's
   // diffusivity A h |v| is the same at every resolution, as artificial_viscosity_cells holds alpha's
   int particle_shifting_cells = 0;
-  ShiftingSpeed shifting_speed = ShiftingSpeed::particle;  // the speed that scales the shift (ModelOptions)
+  ShiftingSpeed shifting_speed = SettlingChoices{}.shifting_speed;  // the speed that scales the shift (ModelOptions)
   // alpha of eq. 9 (ModelOptions::artificial_viscosity). Its viscosity alpha h c / 8 halves with each halving of
   // the spacing, so a resolution study at fixed alpha is one of a liquid growing less viscous (README).
   double artificial_viscosity = 0.1;
@@ -74,12 +75,14 @@ struct DropletImpact {
   // false: the hold acts on finer lattices only, and a coarser one keeps artificial_viscosity (the
   // paper's studies: held at R/dx = 8, alpha 0.04, Hu's 1 m/s drop splashed to 6.06 R_d, past 2 m/s's 5.04)
   bool artificial_viscosity_held_coarser = true;
-  SurfaceForce surface_force = SurfaceForce::shepard;  // closure of eq. 22-23 (ModelOptions)
+  SurfaceForce surface_force = SettlingChoices{}.surface_force;  // closure of eq. 22-23 (ModelOptions)
   // the surface band's weight rises over this past eq. 21's cut (ModelOptions, BandWeight); 0: the cut
   // is a switch
   double band_ramp = 0.0;
   DensityDiffusionForm density_diffusion = DensityDiffusionForm::molteni_colagrossi;  // eq. 17 or Antuono's
-  ModelProfile model = ModelProfile::studies;  // the profile applied (apply_profile); paper also sets eq. 18/21
+  // the profile applied (apply_profile), settling by default, whose choices the members above start with;
+  // paper also sets eq. 18/21
+  ModelProfile model = ModelProfile::settling;
   WallViscosity wall_viscosity = WallViscosity::approaching_only;  // eq. 9 against the wall (ModelOptions)
   bool heat = true;
   // eq. 31-33; the paper's studies turn it on (hu_case): its eq. 33, alpha ~ v^-0.99, is where the
@@ -108,8 +111,8 @@ template <int D> double artificial_viscosity_of(const Case<D>& c) {
 
 constexpr double default_wall_width(int D) { return D == 3 ? 9.0 : 20.0; }
 
-// The choices of profile p (rime.model) on d; studies keeps d's. The paper's eq. 18/21 choices are made
-// where the case is built (droplet_on_wall).
+// The choices of profile p (rime.model) on d; the rest of d is kept. The paper's eq. 18/21 choices are
+// made where the case is built (droplet_on_wall).
 inline void apply_profile(DropletImpact& d, ModelProfile p) {
   d.model = p;
   if (p == ModelProfile::paper) {
@@ -128,6 +131,12 @@ inline void apply_profile(DropletImpact& d, ModelProfile p) {
     d.band_ramp = 0.0;
     d.particle_shifting = s.particle_shifting;
     d.shifting_speed = s.shifting_speed;
+  } else {
+    d.surface_force = SurfaceForce::shepard;
+    d.band_ramp = 0.0;
+    d.particle_shifting = 0.0;
+    d.particle_shifting_cells = 0;
+    d.shifting_speed = ShiftingSpeed::particle;
   }
 }
 // The profile of that name; nullopt for another.

@@ -103,26 +103,28 @@ struct ModelOptions {
 
 // A named set of the numerics (`[numerics] model`, `--model`, `rime verify --model`), applied before any key or
 // option that overrides one of its choices (docs/model.md, "Model profiles"):
-//   studies:  the presets' own, which the paper's studies in docs/studies.md ran (the default); on a bare
-//             ModelOptions (the verification cases) it changes nothing;
+//   studies:  the numerics the paper's studies in docs/studies.md ran: the doubled colour force (shepard), no
+//             particle shifting, the heat stage from 4 R/U; on a bare ModelOptions (the verification cases) it
+//             changes nothing, so each case keeps the terms it names;
 //   paper:    the paper's model as printed, with its documented failures: eq. 21's epsilon = 0.01, eq.
 //             18/24's wall colour, eq. 9 with its approaching-only switch at walls and alpha = 0.1 at
 //             every resolution, no particle shifting or artificial stress;
-//   settling: the colour-normal surface force with particle shifting A = 0.5 at its support's speed,
-//             chosen by the free drop's energy, its mode-2 swing, the impact's rest and its liquid particles
-//             kept apart (docs/model.md; docs/limitations.md has what it does not hold).
+//   settling: the default of every case (DropletImpact): the colour-normal surface force with particle
+//             shifting A = 0.5 at its support's speed, the heat stage once the drop is at rest; chosen by the
+//             free drop's energy, its mode-2 swing, the impact's rest and its liquid particles kept apart
+//             (docs/model.md; docs/limitations.md has what it does not hold).
 enum class ModelProfile { studies, paper, settling };
 constexpr const char* profile_names[] = {"studies", "paper", "settling"};
 
-// The settling profile's choices, read by both apply_profile (rime.cases has the impact's). Its band has
-// eq. 21's switch: with band_ramp = 0.1 a free drop gains 19 % of its energy in 47 ms and throws a particle.
+// The settling profile's choices, read by both apply_profile and by DropletImpact's defaults (rime.cases).
+// Its band has eq. 21's switch: with band_ramp = 0.1 a free drop gains 19 % of its energy in 47 ms and throws a particle.
 struct SettlingChoices {
   SurfaceForce surface_force = SurfaceForce::consistent_normal;
   double particle_shifting = 0.5;
   ShiftingSpeed shifting_speed = ShiftingSpeed::support;
 };
 
-// The choices of profile p on o; studies keeps o's.
+// The choices of profile p on o; studies keeps o's (a verification case's own terms).
 inline void apply_profile(ModelOptions& o, ModelProfile p) {
   if (p == ModelProfile::paper) {
     o.surface_force = SurfaceForce::shepard;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The paper's studies at a CI resolution (R/dx = 8), stepped through simulate() snapshot by snapshot:
-// each checks a trend the paper reports, and the invariants every step must keep.
+// each checks a trend the paper reports, and the invariants every step must keep. They run the studies
+// profile, as docs/studies.md does: the heat stage from 4 R/U, the liquid as it was mid-spread.
 #include <catch2/catch_test_macros.hpp>
 #include <algorithm>
 #include <cmath>
@@ -63,7 +64,13 @@ template <int D> long close_liquid_pairs(const Snapshot<D>& s, double dx) {
   return n;
 }
 
-Outcome run(const DropletImpact& d) {
+DropletImpact studies(DropletImpact d) {
+  apply_profile(d, ModelProfile::studies);
+  return d;
+}
+
+Outcome run(DropletImpact d) {
+  d = studies(d);
   const Case<2> c = droplet_on_wall<2>(d);
   const RunOptions o = impact_run(d);  // the heat stage starts at maximum spreading
   Outcome r;
@@ -107,36 +114,60 @@ const Outcome& hu_slow() { static const Outcome r = run(hu_case(1.0, 8)); return
 const Outcome& hu_fast() { static const Outcome r = run(hu_case(2.0, 8)); return r; }
 }  // namespace
 
-TEST_CASE("Hu et al.: no step breaks the invariants", "[acceptance][paper]") {
+// One test case, so that its sections share the two runs (ctest runs each test case in its own process).
+TEST_CASE("Hu et al. at 1 and 2 m/s: the invariants, the spreading and the icing time", "[acceptance][paper]") {
   const Outcome &slow = hu_slow(), &fast = hu_fast();
-  CHECK(slow.frozen_fraction_monotone);
-  CHECK(fast.frozen_fraction_monotone);
-  CHECK_FALSE(slow.wall_crossed);
-  CHECK_FALSE(fast.wall_crossed);
-  CHECK(slow.particles_kept);
-  CHECK(fast.particles_kept);
-}
+  SECTION("no step breaks the invariants") {
+    CHECK(slow.frozen_fraction_monotone);
+    CHECK(fast.frozen_fraction_monotone);
+    CHECK_FALSE(slow.wall_crossed);
+    CHECK_FALSE(fast.wall_crossed);
+    CHECK(slow.particles_kept);
+    CHECK(fast.particles_kept);
+  }
 
-// Known to fail: the impact packs liquid particles into clusters, many at the
-// midpoints between wall particles, some onto one point (the Chen run, flowed past 4 R/U, put six on
-// one point by 8.2 ms). At the heat-stage start, R/dx = 8: 84 pairs closer than dx/2 among 208 liquid
-// particles at 2 m/s, 53 at 1 m/s; R/dx = 20: 302 among 1264 (the paper's wall switch; with the studies'
-// symmetric wall form 66 and 55 at R/dx = 8). Not the kernel's pairing instability
-// (Wendland C2 at h = 2 dx clusters as much), nor surface tension, XSPH or the wall repulsion's lateral
-// part (each switched off in turn); the initial lattice has no such pair. Monaghan's artificial stress
-// (a repulsion within about dx where p < 0, not in the paper) prevents them: the next test.
-TEST_CASE("Hu et al.: the impact keeps liquid particles apart", "[acceptance][paper][!mayfail]") {
-  for (const Outcome* r : {&hu_slow(), &hu_fast()}) {
-    INFO(r->close_pairs_at_heat_start << " liquid pairs closer than dx/2 among " << r->liquid_at_heat_start << " liquid particles");
-    REQUIRE(r->liquid_at_heat_start > 0);
-    CHECK(r->close_pairs_at_heat_start <= r->liquid_at_heat_start / 100);
+  // Known to fail: the impact packs liquid particles into clusters, many at the
+  // midpoints between wall particles, some onto one point (the Chen run, flowed past 4 R/U, put six on
+  // one point by 8.2 ms). At the heat-stage start, R/dx = 8: 84 pairs closer than dx/2 among 208 liquid
+  // particles at 2 m/s, 53 at 1 m/s; R/dx = 20: 302 among 1264 (the paper's wall switch; with the studies'
+  // symmetric wall form 66 and 55 at R/dx = 8). Not the kernel's pairing instability
+  // (Wendland C2 at h = 2 dx clusters as much), nor surface tension, XSPH or the wall repulsion's lateral
+  // part (each switched off in turn); the initial lattice has no such pair. Monaghan's artificial stress
+  // (a repulsion within about dx where p < 0, not in the paper) prevents them: the next test.
+  SECTION("the impact keeps liquid particles apart (known to fail: reported, not judged)") {
+    for (const Outcome* r : {&hu_slow(), &hu_fast()}) {
+      INFO(r->close_pairs_at_heat_start << " liquid pairs closer than dx/2 among " << r->liquid_at_heat_start << " liquid particles");
+      REQUIRE(r->liquid_at_heat_start > 0);
+      CHECK_NOFAIL(r->close_pairs_at_heat_start <= r->liquid_at_heat_start / 100);
+    }
+  }
+
+  // With the study's one sound speed (40 m/s, hu_case) the impact's Reynolds number U R / (alpha h c / 8)
+  // rises with U as the real one does (a sound speed of 20 U for each run would hold it fixed and make the
+  // spreading self-similar, R(t)/R_d = f(t U / R_d), the same at every speed). With the studies' symmetric
+  // wall form (hu_case) measured 3.640 against 4.136
+  // (R/dx = 20: 3.693 / 3.966 / 4.078 / 4.407 at 1 / 1.4 / 1.7 / 2 m/s; with the paper's switch 4.043 / 4.527 /
+  // 4.962 / 4.891, not rising from 1.7 to 2 m/s).
+  SECTION("spreading rises with impact speed") {
+    INFO("beta_max " << slow.beta_max << " at 1 m/s, " << fast.beta_max << " at 2 m/s");
+    CHECK(fast.beta_max > slow.beta_max);
+  }
+
+  // The paper's model: its eq. 33 makes the ice conductivity grow as v^0.99, and that is where most of the
+  // paper's trend comes from (measured 1.359 s at 1 m/s against 0.792 s at 2 m/s; R/dx = 20: 1.032 / 0.731 /
+  // 0.590 / 0.486 s at 1 / 1.4 / 1.7 / 2 m/s).
+  SECTION("icing time falls with impact speed") {
+    INFO("icing time " << slow.icing_time << " s at 1 m/s, " << fast.icing_time << " s at 2 m/s");
+    REQUIRE(std::isfinite(slow.icing_time));
+    REQUIRE(std::isfinite(fast.icing_time));
+    CHECK(fast.icing_time < slow.icing_time);
   }
 }
 
 // Close liquid pairs at the heat-stage start with Monaghan's artificial stress at epsilon and particle
 // shifting at A (both 0: the studies' model).
 long close_pairs_with(double epsilon, double A = 0.0) {
-  DropletImpact d = hu_case(2.0, 8);
+  DropletImpact d = studies(hu_case(2.0, 8));
   d.artificial_stress = epsilon;
   d.particle_shifting = A;
   const Case<2> c = droplet_on_wall<2>(d);
@@ -146,36 +177,27 @@ long close_pairs_with(double epsilon, double A = 0.0) {
 }
 long close_pairs_plain() { static const long n = close_pairs_with(0.0); return n; }
 
-// Measured: a short-range repulsion where the pressure is negative prevents the clusters,
-// R/dx = 8 at 2 m/s: 84 / 50 / 28 / 6 pairs at epsilon = 0 / 0.2 / 0.3 / 0.5; R/dx = 20: 302 / 78 / 24 / 4
-// (0.2 / 0.3 / 0.5). It is not the default: it changes the spreading (R/dx = 20, epsilon = 0.5:
-// beta_max 4.13 / 3.75 / 4.31 / 4.05 at 1 / 1.4 / 1.7 / 2 m/s, not rising with speed).
-TEST_CASE("Hu et al.: artificial stress keeps the impact's liquid particles apart", "[acceptance][paper]") {
-  const long plain = close_pairs_plain(), stressed = close_pairs_with(0.5);
-  INFO(plain << " close pairs without a remedy, " << stressed << " with artificial stress 0.5");
-  REQUIRE(stressed >= 0);
-  CHECK(stressed * 5 <= plain);
-}
-
-// Particle shifting (Lind et al. 2012) spreads the particles evenly where they are not on the surface;
-// measured, R/dx = 8 at 2 m/s: 84 close pairs without, 8 with A = 1; R/dx = 20: 302 without, 2 with A = 1.
-TEST_CASE("Hu et al.: particle shifting keeps the impact's liquid particles apart", "[acceptance][paper]") {
-  const long plain = close_pairs_plain(), shifted = close_pairs_with(0.0, 1.0);
-  INFO(plain << " close pairs without a remedy, " << shifted << " with particle shifting A = 1");
-  REQUIRE(shifted >= 0);
-  CHECK(shifted * 5 <= plain);
-}
-
-// With the study's one sound speed (40 m/s, hu_case) the impact's Reynolds number U R / (alpha h c / 8)
-// rises with U as the real one does (a sound speed of 20 U for each run would hold it fixed and make the
-// spreading self-similar, R(t)/R_d = f(t U / R_d), the same at every speed). With the studies' symmetric
-// wall form (hu_case) measured 3.640 against 4.136
-// (R/dx = 20: 3.693 / 3.966 / 4.078 / 4.407 at 1 / 1.4 / 1.7 / 2 m/s; with the paper's switch 4.043 / 4.527 /
-// 4.962 / 4.891, not rising from 1.7 to 2 m/s).
-TEST_CASE("Hu et al.: spreading rises with impact speed", "[acceptance][paper]") {
-  const Outcome &slow = hu_slow(), &fast = hu_fast();
-  INFO("beta_max " << slow.beta_max << " at 1 m/s, " << fast.beta_max << " at 2 m/s");
-  CHECK(fast.beta_max > slow.beta_max);
+// Two remedies against the plain run's close pairs, in one test case so that they share that run.
+TEST_CASE("Hu et al.: artificial stress or particle shifting keeps the impact's liquid particles apart", "[acceptance][paper]") {
+  const long plain = close_pairs_plain();
+  // Measured: a short-range repulsion where the pressure is negative prevents the clusters,
+  // R/dx = 8 at 2 m/s: 84 / 50 / 28 / 6 pairs at epsilon = 0 / 0.2 / 0.3 / 0.5; R/dx = 20: 302 / 78 / 24 / 4
+  // (0.2 / 0.3 / 0.5). It is not the default: it changes the spreading (R/dx = 20, epsilon = 0.5:
+  // beta_max 4.13 / 3.75 / 4.31 / 4.05 at 1 / 1.4 / 1.7 / 2 m/s, not rising with speed).
+  SECTION("artificial stress") {
+    const long stressed = close_pairs_with(0.5);
+    INFO(plain << " close pairs without a remedy, " << stressed << " with artificial stress 0.5");
+    REQUIRE(stressed >= 0);
+    CHECK(stressed * 5 <= plain);
+  }
+  // Particle shifting (Lind et al. 2012) spreads the particles evenly where they are not on the surface;
+  // measured, R/dx = 8 at 2 m/s: 84 close pairs without, 8 with A = 1; R/dx = 20: 302 without, 2 with A = 1.
+  SECTION("particle shifting") {
+    const long shifted = close_pairs_with(0.0, 1.0);
+    INFO(plain << " close pairs without a remedy, " << shifted << " with particle shifting A = 1");
+    REQUIRE(shifted >= 0);
+    CHECK(shifted * 5 <= plain);
+  }
 }
 
 // The observer's connected band (connected_spreading) leaves out the liquid beyond a dry gap on the wall:
@@ -188,7 +210,7 @@ TEST_CASE("Hu et al.: spreading rises with impact speed", "[acceptance][paper]")
 TEST_CASE("Hu et al.: the connected wetted band rises at every step of the speed sweep", "[acceptance][paper]") {
   double slower = 0.0;
   for (const double v : {1.0, 1.4, 1.7, 2.0}) {
-    const DropletImpact d = hu_case(v, 8);
+    const DropletImpact d = studies(hu_case(v, 8));
     RunOptions o = impact_run(d);
     o.heat_stage = false;
     o.t_end = o.flow_until;
@@ -198,17 +220,6 @@ TEST_CASE("Hu et al.: the connected wetted band rises at every step of the speed
     CHECK(beta > slower);
     slower = beta;
   }
-}
-
-// The paper's model: its eq. 33 makes the ice conductivity grow as v^0.99, and that is where most of the
-// paper's trend comes from (measured 1.359 s at 1 m/s against 0.792 s at 2 m/s; R/dx = 20: 1.032 / 0.731 /
-// 0.590 / 0.486 s at 1 / 1.4 / 1.7 / 2 m/s).
-TEST_CASE("Hu et al.: icing time falls with impact speed", "[acceptance][paper]") {
-  const Outcome &slow = hu_slow(), &fast = hu_fast();
-  INFO("icing time " << slow.icing_time << " s at 1 m/s, " << fast.icing_time << " s at 2 m/s");
-  REQUIRE(std::isfinite(slow.icing_time));
-  REQUIRE(std::isfinite(fast.icing_time));
-  CHECK(fast.icing_time < slow.icing_time);
 }
 
 // With ice of its own conductivity (eq. 31-33 off) the trend is the spreading's: the faster drop spreads
@@ -246,29 +257,30 @@ Outcome chen_at(int cells) {
 const Outcome& chen() { static const Outcome r = chen_at(16); return r; }  // the paper's sizes (chen_case)
 }  // namespace
 
-TEST_CASE("Chen et al.: freezing starts in the bottom layer", "[acceptance][paper]") {
+// One test case, so that both sections read the one run.
+TEST_CASE("Chen et al.: freezing starts in the bottom layer and there runs from the edge to the middle", "[acceptance][paper]") {
   const Outcome& r = chen();
-  INFO("first ice at height " << r.first_frozen_height << " m");
-  CHECK_FALSE(r.wall_crossed);
-  CHECK(r.particles_kept);
-  REQUIRE(r.first_frozen_height >= 0.0);
-  CHECK(r.first_frozen_height < 1e-3 / 16);  // in the contact layer (its centre sits at dx/2)
-}
-
-// The front's direction, not the first particle: the median freezing time of the bottom band, R_d / 8 =
-// 125 um deep, in its inner and outer half. Measured 0.0390 / 0.0317 s (inner / outer) at the paper's
-// sizes. A band of fixed depth, because a single layer of particles freezes in a time that goes with its
-// own height above the wall and about as dx^2, long before the liquid above is felt (correlation with
-// height 0.85-0.90 at R/dx = 8-20): with the band one particle deep the order was noise at R/dx >= 12.
-// The order needs the lamella on the wall: with the paper's switch, which lifts the liquid sliding on the
-// wall (Model decisions), the band froze from the middle at 12 / 16 / 20 (0.0679 / 0.0903, 0.0452 /
-// 0.0505, 0.0393 / 0.0489 s) and only R/dx = 8 from the edge (0.178 / 0.144).
-TEST_CASE("Chen et al.: in the bottom layer freezing runs from the edge to the middle", "[acceptance][paper]") {
-  const Outcome& r = chen();
-  INFO("median freezing time of the bottom band's inner half " << r.bottom_inner_median << " s, of its outer half "
-                                                               << r.bottom_outer_median << " s");
-  REQUIRE(std::isfinite(r.bottom_inner_median));
-  CHECK(r.bottom_outer_median < r.bottom_inner_median);
+  SECTION("freezing starts in the bottom layer") {
+    INFO("first ice at height " << r.first_frozen_height << " m");
+    CHECK_FALSE(r.wall_crossed);
+    CHECK(r.particles_kept);
+    REQUIRE(r.first_frozen_height >= 0.0);
+    CHECK(r.first_frozen_height < 1e-3 / 16);  // in the contact layer (its centre sits at dx/2)
+  }
+  // The front's direction, not the first particle: the median freezing time of the bottom band, R_d / 8 =
+  // 125 um deep, in its inner and outer half. Measured 0.0390 / 0.0317 s (inner / outer) at the paper's
+  // sizes. A band of fixed depth, because a single layer of particles freezes in a time that goes with its
+  // own height above the wall and about as dx^2, long before the liquid above is felt (correlation with
+  // height 0.85-0.90 at R/dx = 8-20): with the band one particle deep the order was noise at R/dx >= 12.
+  // The order needs the lamella on the wall: with the paper's switch, which lifts the liquid sliding on the
+  // wall (Model decisions), the band froze from the middle at 12 / 16 / 20 (0.0679 / 0.0903, 0.0452 /
+  // 0.0505, 0.0393 / 0.0489 s) and only R/dx = 8 from the edge (0.178 / 0.144).
+  SECTION("in the bottom layer freezing runs from the edge to the middle") {
+    INFO("median freezing time of the bottom band's inner half " << r.bottom_inner_median << " s, of its outer half "
+                                                                 << r.bottom_outer_median << " s");
+    REQUIRE(std::isfinite(r.bottom_inner_median));
+    CHECK(r.bottom_outer_median < r.bottom_inner_median);
+  }
 }
 
 // The same at other resolutions, hidden (30 s): measured inner / outer medians 0.134 / 0.101 s at

@@ -18,10 +18,11 @@ struct AfterImpact {
 };
 
 // Hu's drop at `speed` flowed (no heat) for `droplet_times` R/U at R/dx = `cells`, its numerics changed by
-// `change`.
+// `change` (on the studies profile's).
 AfterImpact flow_after_impact(double speed, int cells, double droplet_times, void (*change)(DropletImpact&) = nullptr) {
   DropletImpact d = hu_case(speed, cells);
   d.heat = false;
+  apply_profile(d, ModelProfile::studies);
   if (change) change(d);
   RunOptions o = impact_run(d);
   o.heat_stage = false;

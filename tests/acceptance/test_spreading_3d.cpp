@@ -25,6 +25,7 @@ constexpr double until_RU = 8.0;  // past the first maximum (4.3 R/U at 1 m/s, 5
 // (later the 3-D lamella recoils and spreads again).
 double first_spreading_maximum(double speed) {
   DropletImpact d = hu_case(speed, resolution);
+  apply_profile(d, ModelProfile::studies);  // the figures of docs/studies.md, "3-D"
   d.heat = false;
   const Case<3> c = droplet_on_wall<3>(d);
   RunOptions o;

@@ -16,6 +16,7 @@ namespace {
 // shifting: A at R/dx = 20, held there as alpha is (0: off).
 double beta_max(double speed, int cells, double shifting = 0.0) {
   DropletImpact d = hu_case(speed, cells);  // alpha held at its R/dx = 20 value on finer lattices
+  apply_profile(d, ModelProfile::studies);
   d.heat = false;
   d.particle_shifting = shifting;
   d.particle_shifting_cells = 20;

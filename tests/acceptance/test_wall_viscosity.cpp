@@ -13,6 +13,7 @@ namespace {
 // liquid and over the snapshots from 2 to 4 R/U of a 1 m/s impact without surface tension (R/dx = 10).
 double lamella_gap(WallViscosity wall_viscosity) {
   DropletImpact d = hu_case(1.0, 10);
+  apply_profile(d, ModelProfile::studies);  // as measured below: no shifting, which moves the lamella too
   d.heat = false;
   d.sigma = 0.0;
   d.wall_viscosity = wall_viscosity;

@@ -11,8 +11,15 @@ import rime;
 using namespace rime;
 
 namespace {
-double heat_start(const RunOptions& o) {
+// Hu's drop with the studies profile, whose impact_run starts the heat stage at flow_until (4 R/U)
+DropletImpact studies_drop() {
   DropletImpact d = hu_case(2.0, 6);
+  apply_profile(d, ModelProfile::studies);
+  return d;
+}
+
+double heat_start(const RunOptions& o) {
+  const DropletImpact d = studies_drop();
   for (const auto& s : simulate(droplet_on_wall<2>(d), o))
     if (s.stage == Stage::heat) return s.t - s.dt;
   return std::numeric_limits<double>::infinity();
@@ -20,7 +27,7 @@ double heat_start(const RunOptions& o) {
 }  // namespace
 
 TEST_CASE("the heat stage starts at flow_until, or earlier once the spreading stops growing", "[stages]") {
-  RunOptions o = impact_run(hu_case(2.0, 6), 2e-2);
+  RunOptions o = impact_run(studies_drop(), 2e-2);
   const double R_over_U = 1.3e-3 / 2.0;
   const double start = heat_start(o);  // the first step end at or after flow_until
   CHECK(start >= o.flow_until);
@@ -37,7 +44,7 @@ TEST_CASE("the heat stage starts at flow_until, or earlier once the spreading st
 // waits until it has stayed there for settle_hold.
 TEST_CASE("the heat stage starts once the kinetic energy has stayed below settle_fraction for settle_hold", "[stages]") {
   const double R_over_U = 1.3e-3 / 2.0;
-  RunOptions o = impact_run(hu_case(2.0, 6), 2e-2);
+  RunOptions o = impact_run(studies_drop(), 2e-2);
   o.flow_until = 1.0;
   o.settle_fraction = 0.5;  // passed within the first R/U, as the drop's fall turns into the lamella
   const double at_once = heat_start(o);
