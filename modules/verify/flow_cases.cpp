@@ -42,6 +42,7 @@ namespace {
 struct SessileRun { std::vector<double> t, angle_deg, energy; std::string failure; };
 SessileRun run_sessile(const ContactAngleParams& p) {
   DropletImpact d;
+  apply_profile(d, ModelProfile::studies);  // the case's own terms; a --model profile goes on c.model
   d.radius = p.radius; d.speed = 0.0; d.cells = p.cells; d.heat = false; d.contact_angle_deg = p.theta_deg;
   d.wall_width = 8.0; d.gap = 0.0; d.wall_viscosity = p.wall_viscosity; d.contact_angle_rows = p.contact_angle_rows;
   d.wall_contact_normals = p.wall_contact_normals;
@@ -210,6 +211,7 @@ std::vector<Verification> verify_dambreak(const DamBreakParams& p) {
 
 Verification verify_no_penetration(const PenetrationParams& p) {
   DropletImpact d;
+  apply_profile(d, ModelProfile::studies);  // the verification table's terms (docs/verification.md)
   d.radius = p.radius; d.speed = p.speed; d.cells = p.cells; d.heat = false;
   Case<2> c = droplet_on_wall<2>(d);
   RunOptions o;
@@ -228,6 +230,7 @@ namespace {
 // c^2 / (R U t') fitted through the origin over the window, c the observed wetted half-width
 template <int D> double early_spreading_coefficient(const EarlySpreadingParams& p) {
   DropletImpact d;
+  apply_profile(d, ModelProfile::studies);  // the verification table's terms (docs/verification.md)
   d.radius = p.radius; d.speed = p.speed; d.cells = p.cells; d.heat = false; d.wall_viscosity = p.wall_viscosity;
   d.wall_width = std::ceil(2.0 * std::sqrt(4.0 * p.tau_to) + 1.0);  // the wetted width at tau_to and a radius, in whole R
   const Case<D> c = droplet_on_wall<D>(d);

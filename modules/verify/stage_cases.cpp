@@ -32,6 +32,7 @@ Freeze freeze(const DropletImpact& d, HeatScheme scheme) {
 
 Verification verify_heat_schemes(const HeatSchemeParams& p) {
   DropletImpact d = hu_case(p.speed, p.cells);
+  apply_profile(d, ModelProfile::studies);  // the heat stage from 4 R/U, as the verification table ran it
   d.wall_model = p.wall;
   const Freeze slow = freeze(d, HeatScheme::explicit_midpoint), fast = freeze(d, HeatScheme::implicit);
   std::ostringstream note;

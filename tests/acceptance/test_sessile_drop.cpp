@@ -36,8 +36,9 @@ struct Shape { double half_width = 0.0, height = 0.0; };
 // The settled drop's half-width (the outermost contact-layer particle's centre plus half a spacing: the
 // edge of the particle) and height (the observer's: the top particle's edge), each the mean over the
 // last half of the run.
-Shape settle(double R0, double theta_deg, int cells, double t_end = 12e-3) {
+Shape settle(double R0, double theta_deg, int cells, ModelProfile profile, double t_end = 12e-3) {
   DropletImpact d;
+  apply_profile(d, profile);
   d.radius = R0; d.speed = 0.0; d.cells = cells; d.heat = false; d.contact_angle_deg = theta_deg;
   d.wall_width = 8.0; d.gap = 0.0;
   Case<2> c = droplet_on_wall<2>(d);
@@ -62,11 +63,11 @@ Shape settle(double R0, double theta_deg, int cells, double t_end = 12e-3) {
 
 // Within 10 % of the cap's half-width and height: about what the contact-angle case's 10-degree tolerance
 // allows at fixed area (a cap 10 degrees off is 10-15 % off in half-width, 6-9 % in height at 60-120 deg).
-void check_caps(int cells) {
+void check_caps(int cells, ModelProfile profile = ModelProfile::studies) {
   int checked = 0;
   for (const Cap& cap : caps()) {
     if (std::abs(cap.R0 - 1e-3) > 1e-9) continue;  // the 1.3 mm rows are the same shapes scaled
-    const Shape s = settle(cap.R0, cap.theta_deg, cells);
+    const Shape s = settle(cap.R0, cap.theta_deg, cells, profile);
     INFO("R/dx = " << cells << ", " << cap.theta_deg << " deg: half-width " << s.half_width * 1e3 << " mm (cap "
                    << cap.half_width * 1e3 << "), height " << s.height * 1e3 << " mm (cap " << cap.height * 1e3 << ")");
     CHECK(std::abs(s.half_width / cap.half_width - 1.0) < 0.10);
@@ -77,10 +78,17 @@ void check_caps(int cells) {
 }
 }  // namespace
 
-// R/dx = 10, about the studies' CI lattices (R/dx = 8-12; 3 s). Measured half-width / height against the cap's: +1.9 / -7.5 %
-// at 60 deg, +2.8 / -1.7 % at 90, +2.1 / -2.1 % at 120.
+// R/dx = 10, about the studies' CI lattices (R/dx = 8-12; 3 s), with the studies profile's terms. Measured
+// half-width / height against the cap's: +1.9 / -7.5 % at 60 deg, +2.8 / -1.7 % at 90, +2.1 / -2.1 % at 120.
 TEST_CASE("a drop at rest on the wall takes the circular cap of data/sessile_drop_2d.csv", "[acceptance][wetting]") {
   check_caps(10);
+}
+
+// The same with the default profile (settling: the colour-normal force, particle shifting). Known to fail
+// at 120 deg, where the drop stands narrower than the cap: half-width -15.0 %, height +3.3 %.
+TEST_CASE("with the settling profile a drop at rest on the wall takes the circular cap of data/sessile_drop_2d.csv",
+          "[acceptance][wetting][!mayfail]") {
+  check_caps(10, ModelProfile::settling);
 }
 
 // The contact-angle verification case's R/dx = 20 (hidden, 36 s). Fails at 120 deg: the drop settles flatter

@@ -8,7 +8,8 @@ rime=$1 mpiexec=$2 out=$3
 rm -rf "$out" && mkdir -p "$out"
 mpi=("$mpiexec" --oversubscribe -n 2)
 [ "$(id -u)" -ne 0 ] || mpi+=(--allow-run-as-root)  # Open MPI refuses root otherwise
-args=(--case hu --vary velocity=1,2,3 --resolution 5 --t-end 0.03 --quiet --threads 1 --checkpoint-steps 200)
+# the studies profile: a flow stage of 4 R/U, so that the heat stage (and its checkpoints) comes soon
+args=(--case hu --model studies --vary velocity=1,2,3 --resolution 5 --t-end 0.03 --quiet --threads 1 --checkpoint-steps 200)
 table() { grep -v '^#' "$1/sweep.csv" | cut -d, -f1-7,9-; }  # column 8 is wall_seconds
 same_as_serial() {
   [ "$(table "$out/serial")" = "$(table "$1")" ] || { echo "$1/sweep.csv differs from the serial sweep's"; diff <(table "$out/serial") <(table "$1"); exit 1; }

@@ -7,7 +7,8 @@
 set -euo pipefail
 rime=$1 out=$2
 rm -rf "$out" && mkdir -p "$out"
-args=(--case hu --vary velocity=1,2,3 --resolution 5 --t-end 0.03 --quiet --threads 1)
+# the studies profile: a flow stage of 4 R/U, so that the heat stage (and its checkpoints) comes soon
+args=(--case hu --model studies --vary velocity=1,2,3 --resolution 5 --t-end 0.03 --quiet --threads 1)
 table() { grep -v '^#' "$1/sweep.csv" | cut -d, -f1-7,9-; }  # column 8 is wall_seconds
 same_as_whole() {
   [ "$(table "$out/whole")" = "$(table "$1")" ] || { echo "$1/sweep.csv differs from the uninterrupted sweep's"; diff <(table "$out/whole") <(table "$1"); exit 1; }

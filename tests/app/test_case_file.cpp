@@ -92,7 +92,15 @@ TEST_CASE("a model profile is read from [numerics] and its keys override it", "[
   CHECK(settling.surface_force == SurfaceForce::consistent_normal);
   CHECK(settling.band_ramp == 0.2);
   CHECK(settling.particle_shifting == 1.0);  // the key, though written before the profile
-  CHECK(parse("").model == ModelProfile::studies);
+  // unnamed, a case runs the settling profile; studies sets back its own choices
+  CHECK(parse("").model == ModelProfile::settling);
+  const DropletImpact studies = parse("[numerics]\nmodel = \"studies\"\n");
+  CHECK(studies.surface_force == SurfaceForce::shepard);
+  CHECK(studies.particle_shifting == 0.0);
+  CHECK(studies.shifting_speed == ShiftingSpeed::particle);
+  CHECK(impact_run(studies).flow_until == 4.0 * droplet_time(studies));
+  CHECK_FALSE(impact_run(studies).settle_shape);
+  CHECK(impact_run(parse("")).settle_shape);
   CHECK_THAT(error_of("[numerics]\nmodel = \"best\"\n"), ContainsSubstring("numerics.model"));
 }
 
@@ -104,20 +112,22 @@ TEST_CASE("particle shifting is read from [numerics]", "[case-file]") {
   CHECK(droplet_on_wall<2>(held).model.particle_shifting == 0.5);
   CHECK_THAT(error_of("[numerics]\nparticle_shifting_resolution = 2\n"), ContainsSubstring("numerics.particle_shifting_resolution"));
   CHECK(droplet_on_wall<2>(parse("[numerics]\nshifting_speed = \"support\"\n")).model.shifting_speed == ShiftingSpeed::support);
-  CHECK(droplet_on_wall<2>(parse("")).model.shifting_speed == ShiftingSpeed::particle);
+  CHECK(droplet_on_wall<2>(parse("")).model.shifting_speed == ShiftingSpeed::support);  // settling's
+  CHECK(droplet_on_wall<2>(parse("[numerics]\nshifting_speed = \"particle\"\n")).model.shifting_speed == ShiftingSpeed::particle);
   CHECK(parse("[numerics]\nmodel = \"settling\"\n").shifting_speed == ShiftingSpeed::support);
   CHECK(parse("[numerics]\nmodel = \"settling\"\nshifting_speed = \"particle\"\n").shifting_speed == ShiftingSpeed::particle);
   CHECK_THAT(error_of("[numerics]\nshifting_speed = \"slowest\"\n"), ContainsSubstring("numerics.shifting_speed"));
   CHECK(parse("[numerics]\nsurface_force = \"consistent\"\n").surface_force == SurfaceForce::consistent);
   CHECK(parse("[numerics]\nsurface_force = \"consistent_normal\"\n").surface_force == SurfaceForce::consistent_normal);
-  CHECK(parse("").surface_force == SurfaceForce::shepard);
+  CHECK(parse("").surface_force == SurfaceForce::consistent_normal);  // settling's
+  CHECK(parse("[numerics]\nsurface_force = \"shepard\"\n").surface_force == SurfaceForce::shepard);
   CHECK(droplet_on_wall<2>(parse("[numerics]\nband_ramp = 0.1\n")).model.band_ramp == 0.1);
   CHECK(droplet_on_wall<2>(parse("")).model.band_ramp == 0.0);
   CHECK_THAT(error_of("[numerics]\nband_ramp = 0.6\n"), ContainsSubstring("numerics.band_ramp = 0.600000 is out of range"));
   CHECK(parse("[numerics]\ndensity_diffusion = \"antuono\"\n").density_diffusion == DensityDiffusionForm::antuono);
   CHECK(parse("").density_diffusion == DensityDiffusionForm::molteni_colagrossi);
   CHECK(parse("[numerics]\nwall_viscosity = \"approaching_only\"\n").wall_viscosity == WallViscosity::approaching_only);
-  CHECK(parse("").wall_viscosity == WallViscosity::symmetric);  // the studies' (hu_case)
+  CHECK(parse("").wall_viscosity == WallViscosity::symmetric);  // the presets' (hu_case)
   CHECK_THAT(error_of("[numerics]\nwall_viscosity = \"both\"\n"), ContainsSubstring("wall_viscosity"));
 }
 

@@ -78,7 +78,11 @@ TEST_CASE("the particle shifting can be held at one resolution's value", "[cases
   CHECK(droplet_on_wall<2>(coarse).model.particle_shifting == 0.25);
   CHECK_THAT(droplet_on_wall<2>(fine).model.particle_shifting, WithinRel(0.5, 1e-12));
   CHECK_THAT(diffusivity(droplet_on_wall<2>(fine)), WithinRel(diffusivity(droplet_on_wall<2>(coarse)), 1e-12));
-  CHECK(droplet_on_wall<2>(hu_case(1.0, 40)).model.particle_shifting == 0.0);  // unset: the paper's model, off
+  // unset: the default profile's A at every resolution; the studies profile's is off
+  CHECK(droplet_on_wall<2>(hu_case(1.0, 40)).model.particle_shifting == SettlingChoices{}.particle_shifting);
+  DropletImpact studies = hu_case(1.0, 40);
+  apply_profile(studies, ModelProfile::studies);
+  CHECK(droplet_on_wall<2>(studies).model.particle_shifting == 0.0);
   DropletImpact too_fine = hu_case(1.0, 400);
   too_fine.artificial_viscosity_cells = 0;  // else its held alpha, 2, is refused first
   too_fine.particle_shifting = 0.5;
