@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # `rime run --flow-only`: no heat crosses the wall and nothing freezes, and the run ends at the flow
-# stage's limit, not at --t-end: the studies profile's 4 R/U (2.6 ms for the Hu droplet at 2 m/s), the
-# default's 60 R/U (39 ms), at rest or not.
+# stage's limit, not at --t-end: here the studies profile's 4 R/U (2.6 ms for the Hu droplet at 2 m/s); the
+# default's is 60 R/U, at rest or not (test_case_file.cpp).
 set -euo pipefail
 rime=$1 out=$2
 rm -rf "$out"
@@ -10,8 +10,6 @@ rm -rf "$out"
 grep -q "icing time *none (--flow-only)" "$out.log"
 # t, frozen_fraction and heat_to_wall of the last row
 awk -F, 'END { exit !($1 >= 0.0026 && $1 < 0.00262 && $7 == 0 && $12 == 0) }' "$out/run.csv"
-"$rime" run --case hu --resolution 4 --flow-only --t-end 1 --quiet --out "$out/default" > "$out.log"
-awk -F, 'END { exit !($1 >= 0.039 && $1 < 0.03902 && $7 == 0 && $12 == 0) }' "$out/default/run.csv"
 # its spreading curve is plotted; there is no frozen fraction to plot
 grep -q '<polyline' "$out/run_spreading.svg"
 [ ! -e "$out/run_frozen_fraction.svg" ]

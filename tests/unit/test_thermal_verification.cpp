@@ -10,8 +10,10 @@ import rime.verify;
 using namespace rime;
 using rime_test::check_verification_rows;
 
+// At 0.6 of the registry's resolution (3 particles across the water's diffusion length), 11 s: errors
+// 0.16 / 0.12 % of dT (aluminium / copper); `rime verify contact-temperature` runs 5 (72 s): 0.15 / 0.10 %.
 TEST_CASE("water against aluminium and copper takes the effusivity-weighted contact temperature", "[thermal][verification]") {
-  const auto results = run_verification("contact-temperature");
+  const auto results = run_verification("contact-temperature", 0.6);
   check_verification_rows(results);
   // the paper's arithmetic interface conductance over-states the contact conductance
   CHECK(results.back().error > results.front().error);
@@ -21,8 +23,10 @@ TEST_CASE("transient conduction in a slab follows the erf solution", "[thermal][
   check_verification_rows(run_verification("slab"));
 }
 
+// At half the registry's column (30 layers), 6 s: worst front error 0.090 % (explicit), 0.037 % (implicit);
+// `rime verify stefan1` runs 60 layers (45 s): 0.18 / 0.17 %.
 TEST_CASE("the one-phase Stefan front follows 2 lambda sqrt(alpha t)", "[thermal][verification]") {
-  check_verification_rows(run_verification("stefan1"));
+  check_verification_rows(run_verification("stefan1", 0.5));
 }
 
 // At half the registry's column (40 layers of 1e-4 m), 14 s on one thread: worst front error 0.97 %;
