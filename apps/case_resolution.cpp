@@ -61,7 +61,6 @@ void apply_options(const RunArgs& a, DropletImpact& d) {
     d.artificial_viscosity_cells = a.artificial_viscosity_resolution;
     d.artificial_viscosity_held_coarser = true;
   }
-  if (a.contact_angle_rows > 0) d.contact_angle_rows = a.contact_angle_rows;
   d.sweep_speed = std::max(d.sweep_speed, a.sweep_speed);
   if (!a.wall_viscosity.empty()) d.wall_viscosity = wall_viscosity_named(a.wall_viscosity);
 }

@@ -31,7 +31,7 @@ inline constexpr std::pair<std::string_view, std::string_view> option_parameters
     {"--particle-shifting-resolution", "numerics.particle_shifting_resolution"},
     {"--artificial-viscosity", "numerics.artificial_viscosity"},
     {"--artificial-viscosity-resolution", "numerics.artificial_viscosity_resolution"},
-    {"--contact-angle-rows", "surface.contact_angle_rows"}, {"--wall-viscosity", "numerics.wall_viscosity"},
+    {"--wall-viscosity", "numerics.wall_viscosity"},
     {"--model", "numerics.model"},
     {"--radius", "droplet.radius"}, {"--contact-angle", "surface.contact_angle"}, {"--droplet-temperature", "droplet.temperature"},
     {"--wall-material", "wall.material"}};
@@ -73,7 +73,6 @@ struct RunArgs {
   double particle_shifting = -1.0;  // >= 0: A of ParticleShifting (else the case's, 0 for the presets)
   double band_ramp = -1.0;          // >= 0: the surface band's ramp (else the case's, 0 for the presets)
   int particle_shifting_resolution = 0;  // > 0: A is that at this R/dx and goes with R/dx (DropletImpact)
-  int contact_angle_rows = 0;       // > 0: DropletImpact::contact_angle_rows (else the case's, 1)
   long checkpoint_steps = 0;        // > 0: a checkpoint every this many steps
   double checkpoint_seconds = 60.0; // > 0: a checkpoint every this many seconds of wall time
   std::string resume;               // non-empty: continue the run whose checkpoint is in this directory

@@ -86,9 +86,6 @@ inline void add_case_options(CLI::App* c, RunArgs& r) {
   add_override_option(c, "--band-ramp", r.band_ramp, "the surface band's weight rises over this past eq. 21's cut in |n| h (0: a switch)");
   add_override_option(c, "--particle-shifting-resolution", r.particle_shifting_resolution,
                       "A is --particle-shifting's at this R/dx and goes with R/dx, holding its diffusivity A h |v| (README)");
-  add_override_option(c, "--contact-angle-rows", r.contact_angle_rows,
-                      "liquid rows next to the wall whose normals take the contact angle: 1 (default) | 2 (holds angles above 90 deg "
-                      "at rest; README)");
 }
 
 inline void add_run_options(CLI::App* c, RunArgs& r) {

@@ -67,8 +67,6 @@ template <int D> Case<D> droplet_on_wall(const DropletImpact& d) {
   c.model.band_ramp = d.band_ramp;
   c.model.density_diffusion = d.density_diffusion;
   c.model.wall_viscosity = d.wall_viscosity;
-  c.model.near_wall_cover = wall_cover_of_rows(d.contact_angle_rows);
-  c.model.wall_contact_normals = d.wall_contact_normals;
   if (d.model == ModelProfile::paper) {
     c.model.normal_threshold = 0.01;
     c.model.wetting = WettingModel::paper;

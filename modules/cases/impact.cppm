@@ -37,12 +37,6 @@ struct DropletImpact {
   double wall_temperature = -25.0;  // C
   WallModel wall_model = WallModel::isothermal;
   double contact_angle_deg = 60.0;  // the paper's Chen case
-  // the liquid rows next to the wall whose normals take the contact angle (ModelOptions::near_wall_cover):
-  // 1, the default; 2 holds a 120-degree cap at rest but lets a thin lamella's tip run (README)
-  int contact_angle_rows = 1;
-  // the wall particles at the liquid's edge carry the contact-angle normal too (ModelOptions; false: the
-  // liquid's bottom row alone)
-  bool wall_contact_normals = false;
   double sigma = 0.072;             // N/m
   double viscosity = 1.0e-3;        // mu of the liquid, Pa s
   double sound_speed = 0.0;         // m/s; 0: the default rule (default_sound_speed)
@@ -212,8 +206,6 @@ inline std::vector<CaseParameter> case_parameters(const DropletImpact& d) {
           {"wall.thickness", text_of(d.wall_thickness)},
           {"surface.sigma", text_of(d.sigma)},
           {"surface.contact_angle", text_of(d.contact_angle_deg)},
-          {"surface.contact_angle_rows", text_of(static_cast<double>(d.contact_angle_rows))},
-          {"surface.wall_contact_normals", text_of(d.wall_contact_normals)},
           {"ice.correction", text_of(d.ice.enabled)},
           {"ice.alpha0", text_of(d.ice.alpha0)},
           {"ice.influence", text_of(d.ice.X)},

@@ -70,8 +70,6 @@ inline constexpr ParameterRange parameter_ranges[] = {
     {"surface.sigma", "surface tension", 0.0, 1.0, Ends::closed, "N/m", [](detail::In d) { return d.sigma; }, "0: none"},
     {"surface.weber", "Weber number rho v^2 D / sigma", 0.0, 1e5, Ends::open, "", nullptr, "", real_number, "surface.sigma"},
     {"surface.contact_angle", "contact angle", 0.0, 180.0, Ends::open, "degrees", [](detail::In d) { return d.contact_angle_deg; }},
-    {"surface.contact_angle_rows", "contact-angle rows", 1.0, 2.0, Ends::closed, "",
-     [](detail::In d) { return double(d.contact_angle_rows); }, "", whole_number},
     {"ice.alpha0", "ice correction alpha_0", 0.0, 10.0, Ends::open_closed, "", [](detail::In d) { return d.ice.alpha0; }},
     {"ice.influence", "ice correction influence factor X", 0.0, 1.0, Ends::closed, "", [](detail::In d) { return d.ice.X; }},
     {"numerics.resolution", "droplet radius in spacings, R/dx", 4.0, 400.0, Ends::closed, "",

@@ -54,32 +54,6 @@ template <int D> struct ContactAngleNormal {
   }
 };
 
-// The same angle on the wall's own normals: a wall particle at the liquid's edge carries the normal the
-// surface must have where it meets the wall, with t from the liquid's Shepard gradient on it,
-// g = sum_f V_f grad W_wf (towards the liquid). The curvature of the liquid at the foot (eq. 22) then
-// pairs it with these normals, so the surface bends to the angle across the kernel's support into the
-// wall, not only between the bottom row (turned by ContactAngleNormal) and the row above it, where the
-// bend was one spacing long and a 120-degree cap swung and crept (README, Limitations).
-// Under the liquid, away from its edge, g is nearly normal to the wall: there is no contact line there
-// and the particle gets no normal (so a film's flat top does not pair with one), nor out of the
-// liquid's reach. Measured (R/dx = 20, mean over 18-36 ms): 63.2 / 88.9 / 121.7 deg for 60 / 90 / 120,
-// against 64.6 / 88.9 / 106.7 without (`rime verify contact-angle-long[-wall-normals]`); at R/dx = 40 the
-// 120-degree cap still does not reach its angle (102.9 deg over 6-12 ms) and loses a particle at 29 ms.
-template <int D> struct WallContactNormal {
-  double theta_rad;
-  double min_lean = 0.3;    // |g_t| / |g| at or below this: under the liquid
-  // sum_f V_f W_wf below this: too far from the liquid. On a lattice with the liquid a spacing above the
-  // wall's top row it is 0.28 under the liquid, 0.20 under its last column, 0.08 / 0.012 one / two
-  // spacings beyond; at 0.02 a 120-degree cap at R/dx = 40 lost a particle at 10.9 ms.
-  double min_cover = 0.1;
-  Vec<D> operator()(const Vec<D>& g, double cover, const Vec<D>& n_w) const {
-    const Vec<D> lateral = g - n_w * g.dot(n_w);
-    const double a = lateral.norm();
-    if (cover < min_cover || a <= min_lean * g.norm()) return Vec<D>::Zero();
-    return normal_at_contact_angle<D>(n_w, Vec<D>(-lateral / a), theta_rad);
-  }
-};
-
 // eq. 19: smoothed colour cbar_i = sum_j V_j c_j W_ij, the self term V_i c_i W(0) included.
 template <int D> struct SmoothedColour {
   double operator()(const Context<D>& c, const Pair<D>& q) const { return c.V(q.j) * c.aux.c[q.j] * q.W; }

@@ -32,12 +32,11 @@ template <int D> struct RenormalisedDiffusionSweeps {
   RenormalisedDensityDiffusion<D> diffusion;
 };
 // Sweep 3: the colour gradient and unit normal of liquid particles (eq. 20-21), turned to the contact
-// angle next to the wall where `turn`; the wall particles at the liquid's edge too where `wall_normals`.
+// angle next to the wall where `turn`.
 template <int D> struct NormalSweep {
   double normal_threshold;
-  bool turn, wall_normals;
+  bool turn;
   ContactAngleNormal<D> contact;
-  WallContactNormal<D> wall_contact;
 };
 // Sweep 3b: curvature and surface-tension acceleration (eq. 22-23) by one closure.
 template <int D, class Curvature> struct CurvatureSweep {
@@ -129,8 +128,7 @@ template <int D>
 void add_surface_sweeps(const ModelOptions& o, const FluidConstants<D>& k, double contact_angle_deg, std::vector<FlowSweep<D>>& flow) {
   const double theta = contact_angle_deg * pi / 180.0;
   const bool turn = o.wetting == WettingModel::contact_angle_normal;
-  flow.push_back(NormalSweep<D>{o.normal_threshold, turn, turn && o.wall_contact_normals,
-                                ContactAngleNormal<D>{theta, o.turn_start, o.turn_ramp}, WallContactNormal<D>{theta}});
+  flow.push_back(NormalSweep<D>{o.normal_threshold, turn, ContactAngleNormal<D>{theta, o.turn_start, o.turn_ramp}});
   if (!(k.sigma > 0.0)) return;
   const BandWeight band{o.normal_threshold, o.band_ramp};
   switch (o.surface_force) {

@@ -117,14 +117,13 @@ template <int D, class Pairs> void run_sweep(const RenormalisedDiffusionSweeps<D
   });
 }
 
-// Sweep 3, liquid particles: colour gradient and unit normal (eq. 20-21); with the contact-angle wetting
-// model, also the wall particles at the liquid's edge (WallContactNormal).
+// Sweep 3, liquid particles: colour gradient and unit normal (eq. 20-21), turned to the contact angle
+// next to the wall with the contact-angle wetting model.
 template <int D, class Pairs> void run_sweep(const NormalSweep<D>& sweep, Evaluation<D>& ev, const Pairs& pairs) {
   const auto c = ev.context();
   const double h = ev.k.h;
-  const bool turn = sweep.turn, wall_normals = sweep.wall_normals;
+  const bool turn = sweep.turn;
   const ContactAngleNormal<D> contact = sweep.contact;
-  const WallContactNormal<D> wall_contact = sweep.wall_contact;
   for_each_particle(ev.P.size(), [&](std::size_t i) {
     Vec<D> n = Vec<D>::Zero(), nhat = Vec<D>::Zero();
     if (ev.P.kind[i] == Kind::fluid) {
@@ -134,15 +133,6 @@ template <int D, class Pairs> void run_sweep(const NormalSweep<D>& sweep, Evalua
         nhat = contact(nhat, ev.aux.wall_normal[i]);
         n = nhat * n.norm();
       }
-    } else if (wall_normals && ev.P.kind[i] == Kind::wall && !ev.search.still(i) && !ev.aux.wall_normal[i].isZero()) {
-      double cover = 0.0;  // n: the liquid's Shepard gradient on the wall particle, towards the liquid
-      for_each_pair(pairs, ev.P.x, ev.aux.L, i, [&](const Pair<D>& q) {
-        if (ev.P.kind[q.j] != Kind::fluid) return;
-        n += q.gradW * c.V(q.j);
-        cover += c.V(q.j) * q.W;
-      });
-      nhat = wall_contact(n, cover, ev.aux.wall_normal[i]);
-      n = nhat * n.norm();
     }
     ev.aux.n[i] = n;
     ev.aux.nhat[i] = nhat;

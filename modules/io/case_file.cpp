@@ -181,7 +181,7 @@ void apply_wall(const toml::table& t, const std::string& path, DropletImpact& d)
 }
 
 void apply_surface(const toml::table& t, const std::string& path, DropletImpact& d) {
-  known_keys(path, t, "surface", {"sigma", "weber", "contact_angle", "contact_angle_rows", "wall_contact_normals"});
+  known_keys(path, t, "surface", {"sigma", "weber", "contact_angle"});
   if (t.contains("sigma") && t.contains("weber")) throw InputError(path + ": give surface.sigma or surface.weber, not both");
   if (t.contains("sigma")) d.sigma = number(path, t, "surface", "sigma");
   if (t.contains("weber")) {
@@ -189,8 +189,6 @@ void apply_surface(const toml::table& t, const std::string& path, DropletImpact&
     check_derived(path, t, "surface", "weber", d.sigma);
   }
   if (t.contains("contact_angle")) d.contact_angle_deg = number(path, t, "surface", "contact_angle");
-  if (t.contains("contact_angle_rows")) d.contact_angle_rows = whole(path, t, "surface", "contact_angle_rows");
-  if (t.contains("wall_contact_normals")) d.wall_contact_normals = boolean(path, t, "surface", "wall_contact_normals");
 }
 
 void apply_ice(const toml::table& t, const std::string& path, DropletImpact& d) {

@@ -13,9 +13,6 @@ enum class InterfaceConductance { harmonic, arithmetic };
 // paper: wall colour from eq. 18/24; contact_angle_normal: wall counts as liquid, normals at the wall
 // turned to the contact angle (ContactAngleNormal).
 enum class WettingModel { paper, contact_angle_normal };
-// The wall's Shepard sum sum_w V_w W_iw above which a liquid particle counts as next to the wall, for
-// the bottom `rows` liquid rows of a flat lattice (the sum is 0.28, 0.043, 0.002 at 0.5, 1.5, 2.5 spacings)
-constexpr double wall_cover_of_rows(int rows) { return rows >= 2 ? 0.02 : 0.05; }
 // How eq. 22-23's force is closed in a single-phase drop (rime.fluid:surface): shepard, the doubled
 // colour-gradient force with Morris' renormalised curvature; consistent, the force along the pressure
 // term's own free-surface gradient with a first-moment corrected curvature; consistent_normal, that
@@ -69,12 +66,9 @@ struct ModelOptions {
   // full turn from turn_start + turn_ramp on (0, 0: the full turn everywhere)
   double turn_start = 0.02, turn_ramp = 0.06;
   // A liquid particle is next to a wall (its normal turned to the contact angle, its surface force kept
-  // out of the wall) where the wall's Shepard sum on it passes this: 0.05 takes the bottom row, 0.02 two
-  // rows (contact_angle_rows), which holds a 120-degree cap but lets an R/dx = 20 lamella's tip run (README)
-  double near_wall_cover = wall_cover_of_rows(1);
-  // true: the wall particles at the liquid's edge carry the contact-angle normal too (WallContactNormal),
-  // which holds a 120-degree cap at rest; false: the liquid's bottom row alone
-  bool wall_contact_normals = false;
+  // out of the wall) where the wall's Shepard sum sum_w V_w W_iw on it passes this. On a flat lattice the
+  // sum is 0.28, 0.043, 0.002 at 0.5, 1.5, 2.5 spacings up: 0.05 takes the bottom row.
+  double near_wall_cover = 0.05;
   // eq. 25-28's repulsion against ice particles as well as walls (the paper); false: walls only, ice
   // bounding the liquid by its wall pressure (rime.fluid WallRepulsion)
   bool ice_repulsion = true;

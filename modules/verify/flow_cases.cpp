@@ -44,8 +44,7 @@ SessileRun run_sessile(const ContactAngleParams& p) {
   DropletImpact d;
   apply_profile(d, ModelProfile::studies);  // the case's own terms; a --model profile goes on c.model
   d.radius = p.radius; d.speed = 0.0; d.cells = p.cells; d.heat = false; d.contact_angle_deg = p.theta_deg;
-  d.wall_width = 8.0; d.gap = 0.0; d.wall_viscosity = p.wall_viscosity; d.contact_angle_rows = p.contact_angle_rows;
-  d.wall_contact_normals = p.wall_contact_normals;
+  d.wall_width = 8.0; d.gap = 0.0; d.wall_viscosity = p.wall_viscosity;
   Case<2> c = droplet_on_wall<2>(d);
   c.gravity = 0.0;
   c.model.wetting = p.wetting;
@@ -73,13 +72,11 @@ SessileRun run_sessile(const ContactAngleParams& p) {
 std::string sessile_name(const std::string& base, const ContactAngleParams& p) {
   const bool paper = p.wetting == WettingModel::paper, symmetric = p.wall_viscosity == WallViscosity::symmetric;
   return base + (paper ? "-paper-" : "-") + fmt_num(p.theta_deg) + form_suffix(p.surface_force) + (symmetric ? "-symmetric" : "") +
-         (p.contact_angle_rows == 2 ? "-two-rows" : "") + (p.wall_contact_normals ? "-wall-normals" : "") + form_suffix(p.model);
+         form_suffix(p.model);
 }
 std::string sessile_note(const ContactAngleParams& p) {
   return "R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) + ", no gravity, from a 90-degree cap, " + fmt_num(p.t_end) +
-         " s, " + fmt_num(p.viscosity_factor) + " times water's viscosity" +
-         (p.contact_angle_rows == 2 ? "; normals turned in two rows" : "") +
-         (p.wall_contact_normals ? "; the wall's normals at the edge take the angle too" : "");
+         " s, " + fmt_num(p.viscosity_factor) + " times water's viscosity";
 }
 }  // namespace
 
@@ -230,7 +227,7 @@ namespace {
 // c^2 / (R U t') fitted through the origin over the window, c the observed wetted half-width
 template <int D> double early_spreading_coefficient(const EarlySpreadingParams& p) {
   DropletImpact d;
-  apply_profile(d, ModelProfile::studies);  // the verification table's terms (docs/verification.md)
+  apply_profile(d, p.model);  // studies: the verification table's terms (docs/verification.md)
   d.radius = p.radius; d.speed = p.speed; d.cells = p.cells; d.heat = false; d.wall_viscosity = p.wall_viscosity;
   d.wall_width = std::ceil(2.0 * std::sqrt(4.0 * p.tau_to) + 1.0);  // the wetted width at tau_to and a radius, in whole R
   const Case<D> c = droplet_on_wall<D>(d);
@@ -256,7 +253,7 @@ Verification verify_early_spreading(const EarlySpreadingParams& p) {
   const double k = p.dimension == 2 ? early_spreading_coefficient<2>(p) : early_spreading_coefficient<3>(p);
   const double wagner = p.dimension == 2 ? 4.0 : 3.0;
   const bool judged = p.wall_viscosity == WallViscosity::approaching_only;
-  return {std::string(p.dimension == 2 ? "early-spreading" : "early-spreading-3d") + (judged ? "" : "-symmetric"),
+  return {std::string(p.dimension == 2 ? "early-spreading" : "early-spreading-3d") + (judged ? "" : "-symmetric") + form_suffix(p.model),
           "c^2 / (R U t') of the wetted half-width c, fitted", k, wagner, std::abs(std::sqrt(k / wagner) - 1.0), 0.10,
           fmt_num(p.speed) + " m/s, R = " + fmt_num(p.radius) + " m, R/dx = " + std::to_string(p.cells) + ", U t'/R in [" +
               fmt_num(p.tau_from) + ", " + fmt_num(p.tau_to) + "], Wagner's " +

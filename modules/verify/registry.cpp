@@ -18,7 +18,7 @@ std::vector<std::string> verification_names() {
 std::vector<std::string> other_verification_names() {
   std::vector<std::string> names{"surface-band", "surface-band-settled", "oscillation-damping", "oscillation-decay", "drop-energy",
                                  "sessile-energy", "contact-angle-long",
-                                 "contact-angle-long-symmetric", "contact-angle-long-two-rows", "contact-angle-long-wall-normals",
+                                 "contact-angle-long-symmetric",
                                  "early-spreading-3d"};
   for (const char* base :
        {"laplace", "oscillation", "oscillation-damping", "oscillation-decay", "drop-energy", "contact-angle", "sessile-energy",
@@ -87,22 +87,18 @@ std::vector<Verification> fluid_verification(const std::string& name, Cells cell
     if (name.size() < suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
     if (auto v = surface_cases(name.substr(0, name.size() - suffix.size()), f, m, cells); !v.empty()) return v;
   }
-  // the same drops run three times as long: the angle at 120 deg does not hold (README, Limitations);
-  // -symmetric: with the wall viscosity of the paper's studies; -two-rows: with the normals turned in
-  // the two bottom liquid rows, -wall-normals: with the wall's normals at the liquid's edge turned too;
-  // each of the last two holds it (judged)
-  if (name == "contact-angle-long" || name == "contact-angle-long-symmetric" || name == "contact-angle-long-two-rows" ||
-      name == "contact-angle-long-wall-normals") {
-    const bool symmetric = name.ends_with("-symmetric"), two_rows = name.ends_with("-two-rows"), walls = name.ends_with("-wall-normals");
+  // the same drops run three times as long: with the studies' terms the angle at 120 deg does not hold
+  // (README, Limitations); -symmetric: with the wall viscosity of the paper's studies
+  if (name == "contact-angle-long" || name == "contact-angle-long-symmetric") {
+    const bool symmetric = name.ends_with("-symmetric");
     std::vector<Verification> v;
     for (double theta : {60.0, 90.0, 120.0}) {
       v.push_back(verify_contact_angle({.cells = cells(20), .theta_deg = theta, .t_end = 36e-3,
                                         .wall_viscosity = symmetric ? WallViscosity::symmetric : WallViscosity::approaching_only,
-                                        .contact_angle_rows = two_rows ? 2 : 1, .wall_contact_normals = walls, .model = m}));
-      const char* variant = symmetric ? "-symmetric" : two_rows ? "-two-rows" : walls ? "-wall-normals" : "";
-      v.back().name = "contact-angle-" + fmt_num(theta) + "-long" + variant + form_suffix(m);
+                                        .model = m}));
+      v.back().name = "contact-angle-" + fmt_num(theta) + "-long" + (symmetric ? "-symmetric" : "") + form_suffix(m);
       // a profile's long cases are judged: holding the angle is what a profile is chosen by
-      const bool judged = two_rows || walls || m != ModelProfile::studies;
+      const bool judged = m != ModelProfile::studies;
       if (!judged) v.back().note += " (reported, not judged)";
       v.back().judged = judged;
     }
@@ -172,7 +168,7 @@ std::vector<Verification> thermal_verification(const std::string& name, Cells ce
 
 std::vector<std::string> profile_verification_names() {
   return {"laplace", "oscillation", "oscillation-damping", "oscillation-decay", "drop-energy", "contact-angle", "sessile-energy",
-          "contact-angle-long"};
+          "contact-angle-long", "contact-angle-long-symmetric"};
 }
 
 bool verification_takes_profile(const std::string& name) {

@@ -98,8 +98,6 @@ struct ContactAngleParams {
   SurfaceForce surface_force = SurfaceForce::shepard;
   // the paper's switch is judged; the symmetric form of the paper's studies (hu_case) is reported
   WallViscosity wall_viscosity = WallViscosity::approaching_only;
-  int contact_angle_rows = 1;  // DropletImpact's: the liquid rows whose normals take the angle
-  bool wall_contact_normals = false;  // DropletImpact's: the wall particles at the edge carry the angle too
   ModelProfile model = ModelProfile::studies;  // applied after the options above
   double viscosity_factor = 20.0;  // times water's: the static angle does not depend on it, and the cap settles in the run
 };
@@ -149,6 +147,7 @@ struct EarlySpreadingParams {
   double radius = 1.3e-3; int cells = 20; double speed = 1.0; double tau_from = 0.1, tau_to = 0.3; int dimension = 2;
   // the paper's switch is judged; the symmetric form of the paper's studies (hu_case) is reported
   WallViscosity wall_viscosity = WallViscosity::approaching_only;
+  ModelProfile model = ModelProfile::studies;  // the drop's profile (rime.cases apply_profile)
 };
 Verification verify_early_spreading(const EarlySpreadingParams& = {});
 

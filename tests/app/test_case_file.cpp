@@ -41,8 +41,6 @@ layers = 6
 [surface]
 sigma = 0.05
 contact_angle = 75
-contact_angle_rows = 2
-wall_contact_normals = true
 [ice]
 correction = false
 alpha0 = 1.2
@@ -65,8 +63,6 @@ artificial_stress = 0.3
   CHECK(d.wall_layers == 6);
   CHECK(d.sigma == 0.05);
   CHECK(d.contact_angle_deg == 75.0);
-  CHECK(d.contact_angle_rows == 2);
-  CHECK(d.wall_contact_normals);
   CHECK_FALSE(d.ice.enabled);
   CHECK(d.ice.alpha0 == 1.2);
   CHECK(d.ice.X == 0.8);
@@ -101,6 +97,7 @@ TEST_CASE("a model profile is read from [numerics] and its keys override it", "[
   CHECK(impact_run(studies).flow_until == 4.0 * droplet_time(studies));
   CHECK_FALSE(impact_run(studies).settle_shape);
   CHECK(impact_run(parse("")).settle_shape);
+  CHECK(impact_run(parse("")).flow_until == 60.0 * droplet_time(parse("")));  // a limit: the heat stage starts at rest
   CHECK_THAT(error_of("[numerics]\nmodel = \"best\"\n"), ContainsSubstring("numerics.model"));
 }
 
@@ -174,7 +171,7 @@ TEST_CASE("case-file mistakes name the file, line, key, value and range", "[case
   CHECK_THAT(error_of("[droplet]\nspeed = \"fast\"\n"), ContainsSubstring("droplet.speed must be a number"));
   CHECK_THAT(error_of("[droplet]\nsped = 2\n"), ContainsSubstring("unknown key droplet.sped"));
   CHECK_THAT(error_of("[surface]\ncontact_angle = 180\n"), ContainsSubstring("surface.contact_angle"));
-  CHECK_THAT(error_of("[surface]\ncontact_angle_rows = 3\n"), ContainsSubstring("surface.contact_angle_rows"));
+  CHECK_THAT(error_of("[surface]\ncontact_angle_rows = 2\n"), ContainsSubstring("unknown key surface.contact_angle_rows"));
   CHECK_THAT(error_of("[wall]\ntemperature = 5\n"), ContainsSubstring("wall.temperature"));
   CHECK_THAT(error_of("[numerics]\nresolution = 10.5\n"), ContainsSubstring("whole number"));
   CHECK_THAT(error_of("[numerics]\nartificial_stress = 1.0\n"), ContainsSubstring("numerics.artificial_stress = 1.000000 is out of range"));
@@ -182,7 +179,7 @@ TEST_CASE("case-file mistakes name the file, line, key, value and range", "[case
   CHECK_THAT(error_of("[wall]\nlayers = 6\nthickness = 3e-4\n"), ContainsSubstring("not both"));
   CHECK_THAT(error_of("[wall]\nthickness = -1e-4\n"), ContainsSubstring("wall.thickness"));
   CHECK_THAT(error_of("[ice]\ncorrection = 1\n"), ContainsSubstring("ice.correction must be true or false"));
-  CHECK_THAT(error_of("[surface]\nwall_contact_normals = 1\n"), ContainsSubstring("surface.wall_contact_normals must be true or false"));
+  CHECK_THAT(error_of("[surface]\nwall_contact_normals = true\n"), ContainsSubstring("unknown key surface.wall_contact_normals"));
   CHECK_THAT(error_of("[ice]\ninfluence = 1.5\n"), ContainsSubstring("ice.influence"));
   CHECK_THAT(error_of("[droplet\n"), ContainsSubstring("case.toml:1"));
   CHECK_THAT(error_of("droplet = 3\n"), ContainsSubstring("must be a table"));

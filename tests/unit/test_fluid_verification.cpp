@@ -171,19 +171,10 @@ TEST_CASE("with the studies' wall viscosity the static contact angle holds to 36
     CHECK(v.within_tolerance());
   }
 }
-// With the normals turned in two rows (contact_angle_rows = 2) the angles hold: measured 62.3 / 88.1 /
-// 118.9 deg over 18-36 ms (at R/dx = 40, `--scale 2`, 120 deg reads 120.5 and the 60-degree drop loses a
-// particle at 22.6 ms, as it does with one row). Not the default: it lets an R/dx = 20 lamella's tip run
-// ahead (README, Limitations).
-TEST_CASE("with the normals turned in two rows the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long]") {
-  check_verification_rows(run_verification("contact-angle-long-two-rows"));
-}
-// With the wall's normals at the liquid's edge turned too (wall_contact_normals) the angles hold with one
-// row: measured 63.2 / 88.9 / 121.7 deg over 18-36 ms (at R/dx = 40 the 60-degree drop keeps its particles
-// to 36 ms, 62.7 deg, and the 120-degree cap reads 102.9 deg over 6-12 ms and loses a particle at 29 ms).
-// Not the default: the studies' figures are measured without it (README, Limitations).
-TEST_CASE("with the wall's normals turned at the liquid's edge the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long]") {
-  check_verification_rows(run_verification("contact-angle-long-wall-normals"));
+// With the default profile (settling) the angles hold: measured 60.9 / 90.4 / 121.1 deg over 18-36 ms
+// (144 s on 2 threads; R/dx = 40 in docs/verification.md, "Model profiles").
+TEST_CASE("with the settling profile the static contact angle holds to 36 ms", "[.][fluid][contact-angle-long]") {
+  check_verification_rows(run_verification("contact-angle-long", 1.0, "data", ModelProfile::settling));
 }
 
 // The film's end is pulled in by sigma (1 - cos theta) at every angle. Measured (16 x 80 spacings):
@@ -224,6 +215,17 @@ TEST_CASE("the first instants of an impact follow Wagner's c^2 = 4 R U t", "[flu
   // inviscid and incompressible at leading order, the wetted width depends on U t / R only
   INFO(runs[0].describe() << "\n" << runs[1].describe());
   CHECK(std::abs(runs[1].measured / runs[0].measured - 1.0) < 0.03);
+}
+
+// The same with the default profile's drop (settling: the colour-normal force, particle shifting). Known to
+// fail: measured 20.0 / 13.8 % ahead at 1 / 2 m/s (c^2 / (R U t') = 5.756 / 5.180), and 10 % apart.
+TEST_CASE("with the settling profile the first instants of an impact follow Wagner's c^2 = 4 R U t",
+          "[.][fluid][early-spreading-settling][!mayfail]") {
+  const Verification slow = verify_early_spreading({.cells = 40, .model = ModelProfile::settling}),
+                     fast = verify_early_spreading({.cells = 40, .speed = 2.0, .model = ModelProfile::settling});
+  check_verification_rows(std::vector<Verification>{slow, fast});
+  INFO(slow.describe() << "\n" << fast.describe());
+  CHECK(std::abs(fast.measured / slow.measured - 1.0) < 0.03);
 }
 
 TEST_CASE("the predictor-corrector and the Verlet leapfrog are second order in dt", "[fluid][verification]") {

@@ -29,11 +29,6 @@ TEST_CASE("bad droplet parameters name the key, value and range", "[input]") {
   d = DropletImpact{};
   d.particle_shifting_cells = -20;
   CHECK_THROWS_WITH(droplet_on_wall<2>(d), ContainsSubstring("R/dx of the particle shifting") && ContainsSubstring("[4, 400] or 0"));
-  d = DropletImpact{};
-  d.contact_angle_rows = 0;
-  CHECK_THROWS_WITH(droplet_on_wall<2>(d), ContainsSubstring("contact-angle rows") && ContainsSubstring("[1, 2]"));
-  d.contact_angle_rows = 2;
-  CHECK(droplet_on_wall<2>(d).model.near_wall_cover == wall_cover_of_rows(2));
 }
 
 TEST_CASE("a sound speed far too low is detected and named", "[input][instability]") {

@@ -166,25 +166,6 @@ TEST_CASE("the contact-angle normal is turned only where the surface leans on th
   }
 }
 
-// WallContactNormal: a wall particle at the liquid's edge takes the normal the surface must have there;
-// under the liquid, or out of its reach, none.
-TEST_CASE("a wall particle at the liquid's edge carries the contact-angle normal", "[unit][fluid][wetting]") {
-  const Vec<2> n_w(0.0, 1.0);
-  for (double deg : {60.0, 90.0, 120.0}) {
-    const double theta = deg * pi / 180.0;
-    const WallContactNormal<2> wall{theta};
-    const Vec<2> g(-0.6, 0.8);  // the liquid up and to the left: its edge is to the left, the dry wall to the right
-    const Vec<2> n = wall(g, 0.2, n_w);
-    CAPTURE(deg);
-    CHECK_THAT(n.norm(), WithinRel(1.0, 1e-12));
-    CHECK_THAT(-n.dot(n_w), WithinAbs(std::cos(theta), 1e-12));  // meets the wall at theta
-    CHECK_THAT(n[0], WithinAbs(-std::sin(theta), 1e-12));         // leans into the liquid, away from the dry side
-  }
-  const WallContactNormal<2> wall{pi / 3.0};
-  CHECK(wall(Vec<2>(-0.2, 0.98), 0.28, n_w).isZero());  // under the liquid: g nearly normal to the wall
-  CHECK(wall(Vec<2>(-0.6, 0.8), 0.05, n_w).isZero());   // out of the liquid's reach
-}
-
 namespace {
 // Particle 0 at the origin of a half lattice (y <= 0, spacing 1e-4 m) cut at the kernel's support: the
 // one-sided neighbourhood of a particle on a flat free surface. Normals set by the caller.

@@ -98,7 +98,6 @@ TEST_CASE("the case file, the command line and droplet_on_wall refuse a value ou
        "(0, 1] (0 blows up at impact)"},
       {"--particle-shifting-resolution", "2", "[numerics]\nparticle_shifting_resolution = 2\n",
        [](DropletImpact& d) { d.particle_shifting_cells = 2; }, "[4, 400] or 0 (0: A at every resolution)"},
-      {"--contact-angle-rows", "3", "[surface]\ncontact_angle_rows = 3\n", [](DropletImpact& d) { d.contact_angle_rows = 3; }, "[1, 2]"},
   };
   for (const auto& r : refusals) {
     INFO(r.option);
