@@ -188,7 +188,8 @@ struct Progress {
       // a flow that waits for rest (settle_hold) ends by flow_until, but when is not known; a flow-only run
       // (no heat stage) ends at flow_until, at rest or not
       const double to_limit = wall() * std::max(0.0, o.flow_until - s.t) / s.t;
-      eta = o.settle_hold > 0.0 && o.heat_stage ? fmt::format("<= {:.1f} s (flow, to rest)", to_limit) : fmt::format("{:6.1f} s (flow)", to_limit);
+      const bool to_rest = o.settle_hold > 0.0 && o.heat_stage;
+      eta = to_rest ? fmt::format("<= {:.1f} s (flow, to rest)", to_limit) : fmt::format("{:6.1f} s (flow)", to_limit);
     } else if (s.stage == Stage::heat) {
       if (heat_began < 0.0) heat_began = wall();
       const double frozen = s.obs.frozen_fraction;

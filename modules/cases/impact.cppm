@@ -125,7 +125,7 @@ inline void apply_profile(DropletImpact& d, ModelProfile p) {
     d.band_ramp = 0.0;
     d.particle_shifting = s.particle_shifting;
     d.shifting_speed = s.shifting_speed;
-  } else {
+  } else {  // studies
     d.surface_force = SurfaceForce::shepard;
     d.band_ramp = 0.0;
     d.particle_shifting = 0.0;
